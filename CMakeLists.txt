@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(dropgrid VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Airdrop impact of lumped-mass grid structures on crushable cushions")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release by default)" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DROPGRID_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DROPGRID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DROPGRID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DROPGRID_WERROR "Treat compiler warnings in dropgrid's own code as errors" OFF)
+
+include(DropgridDependencies)
+include(DropgridWarnings)
+
+add_subdirectory(elements)
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(app)
+
+if(DROPGRID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+if(DROPGRID_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(DropgridPackage)

@@ -1,0 +1,20 @@
+// Sub-commands of the dropgrid program. Each returns the process exit status; errors are thrown
+// and reported by main() as one line.
+#pragma once
+
+#include <string>
+
+namespace dropgrid::app {
+
+struct ModesArgs {
+  std::string model;
+  int count = 12;
+  std::string out = ".";
+  std::string method = "auto";
+  std::string ordering = "auto";
+  double shift_hz = 0;  // 0 = default shift
+};
+
+int run_modes(const ModesArgs& args);
+
+}  // namespace dropgrid::app

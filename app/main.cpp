@@ -1,0 +1,48 @@
+// dropgrid: command-line program. `dropgrid --help` lists the sub-commands.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "io/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace dropgrid;
+  CLI::App cli{"dropgrid: airdrop impact of lumped-mass grid structures on crushable cushions"};
+  cli.set_version_flag("--version", "dropgrid 0.1.0");
+  cli.require_subcommand(1);
+
+  app::ModesArgs modes;
+  CLI::App* modes_cmd = cli.add_subcommand("modes", "natural frequencies and mode shapes of the free structure");
+  modes_cmd->add_option("model", modes.model, "model file (YAML or JSON)")->required();
+  modes_cmd->add_option("-n,--count", modes.count, "number of lowest modes (default 12)")->check(CLI::PositiveNumber);
+  modes_cmd->add_option("--out", modes.out, "folder for modes.json (default: current folder)");
+  modes_cmd->add_option("--method", modes.method, "eigen-solver: auto, dense or lanczos")
+      ->check(CLI::IsMember({"auto", "dense", "lanczos"}));
+  modes_cmd->add_option("--ordering", modes.ordering, "fill-reducing ordering of CHOLMOD: auto, amd, metis, nesdis")
+      ->check(CLI::IsMember({"auto", "amd", "metis", "nesdis"}));
+  modes_cmd->add_option("--shift-hz", modes.shift_hz, "Lanczos shift as a frequency in Hz (sigma = -(2 pi f)^2)")
+      ->check(CLI::PositiveNumber);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+
+  try {
+    if (*modes_cmd) return app::run_modes(modes);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+    return 1;
+  } catch (const SolverError& e) {
+    std::fprintf(stderr, "dropgrid: solver error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,132 @@
+// Model: the validated, unit-consistent description of one drop problem, as read from a model
+// file (see ../shared/spec/model-format.md). Plain data; node references are internal node
+// indices (0-based, in the order of `nodes`), ids are kept for messages and output. Every
+// quantity is in the model's own consistent units (`units`), masses already divided by g.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace dropgrid {
+
+enum class UnitSystem { ips, si };
+enum class CushionLaw { report, elastic_plastic };
+enum class Integrator { bdf, adams, erk, rk4 };
+
+struct Node {
+  int id = 0;
+  double x = 0, y = 0;
+};
+
+/// Bending and torsional rigidities of a member cross-section.
+struct Section {
+  std::string name;
+  double EI = 0;  // force · length²
+  double GJ = 0;  // force · length²; 0 = no torsional stiffness
+};
+
+struct Member {
+  int a = 0, b = 0;  // node indices
+  int section = 0;   // index into Model::sections
+};
+
+struct Spring {
+  int a = 0, b = 0;
+  double k = 0;
+};
+
+struct Damper {
+  int a = 0, b = 0;
+  double c = 0;
+};
+
+struct MassEntry {
+  int node = 0;
+  double m = 0, Ix = 0, Iy = 0;
+  bool given_as_weight = false;
+};
+
+struct Load {
+  int node = 0;
+  double force = 0;  // positive up
+};
+
+struct CushionMaterial {
+  std::string name;
+  std::optional<double> stress;                // plateau crush stress
+  std::optional<double> modulus;               // initial elastic modulus
+  std::optional<double> densification_strain;  // strain at which the pad bottoms out
+  std::vector<std::pair<double, double>> curve;  // (strain, stress), strains increasing from 0
+};
+
+struct Cushion {
+  int node = 0;
+  std::optional<double> force;      // constant crush force (report idealisation)
+  std::optional<double> area;
+  std::optional<double> thickness;
+  int material = -1;                // index into Model::cushion_materials, -1 = none
+  std::optional<double> stroke;     // crush available before bottoming
+  double gap = 0;                   // clearance to the ground at t = 0
+  std::optional<CushionLaw> law;    // overrides Analysis::cushion_law
+};
+
+struct Drop {
+  bool given = false;
+  std::optional<double> height;  // free-fall height
+  double velocity = 0;           // vertical velocity of every node at t = 0 (negative = down)
+};
+
+struct Damping {
+  double alpha = 0, beta = 0;     // C = alpha M* + beta K*
+  std::optional<double> ratio, f1, f2;  // the form the user gave, if any
+};
+
+struct Analysis {
+  bool given = false;
+  double t_end = 0;
+  double output_interval = 0;
+  Integrator integrator = Integrator::bdf;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  std::optional<double> h;
+  CushionLaw cushion_law = CushionLaw::report;
+};
+
+struct Model {
+  std::string name;
+  UnitSystem units = UnitSystem::ips;
+  double gravity = 0;
+
+  std::vector<Node> nodes;
+  std::vector<Section> sections;
+  std::vector<Member> members;
+  std::vector<Spring> springs;
+  std::vector<Damper> dampers;
+  std::vector<MassEntry> masses;
+  std::vector<Load> loads;
+  std::vector<CushionMaterial> cushion_materials;
+  std::vector<Cushion> cushions;
+  Drop drop;
+  Damping damping;
+  Analysis analysis;
+  std::vector<int> output_nodes;  // node indices whose results are written
+
+  /// Internal index of node `id`, or -1.
+  int node_index(int id) const;
+  /// Rebuilds the id -> index table after `nodes` changed.
+  void index_nodes();
+
+ private:
+  std::unordered_map<int, int> index_of_id_;
+};
+
+/// Standard gravity of a unit system (ips: 386.088 in/s², si: 9.80665 m/s²).
+double standard_gravity(UnitSystem units);
+const char* unit_system_name(UnitSystem units);
+const char* integrator_name(Integrator integrator);
+const char* cushion_law_name(CushionLaw law);
+
+}  // namespace dropgrid

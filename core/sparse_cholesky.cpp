@@ -1,0 +1,230 @@
+#include "core/sparse_cholesky.hpp"
+
+#include <cholmod.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace dropgrid {
+
+Ordering parse_ordering(const std::string& name) {
+  if (name == "auto") return Ordering::automatic;
+  if (name == "amd") return Ordering::amd;
+  if (name == "metis") return Ordering::metis;
+  if (name == "nesdis") return Ordering::nesdis;
+  throw std::invalid_argument("unknown ordering '" + name + "' (expected auto, amd, metis or nesdis)");
+}
+
+const char* ordering_name(Ordering ordering) {
+  switch (ordering) {
+    case Ordering::automatic: return "auto";
+    case Ordering::amd: return "amd";
+    case Ordering::metis: return "metis";
+    case Ordering::nesdis: return "nesdis";
+  }
+  return "?";
+}
+
+struct SparseCholesky::Impl {
+  cholmod_common common{};
+  cholmod_factor* factor = nullptr;
+  cholmod_dense* x = nullptr;  // solve workspace, reused between calls
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
+  std::string last_error;
+
+  explicit Impl(Ordering ordering) {
+    cholmod_start(&common);
+    common.print = 0;  // CHOLMOD never prints; errors are reported through exceptions
+    common.error_handler = nullptr;
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    common.final_ll = 1;  // keep L L' (not L D L')
+    common.quick_return_if_not_posdef = 1;
+    switch (ordering) {
+      case Ordering::automatic: break;
+      case Ordering::amd: set_method(CHOLMOD_AMD); break;
+      case Ordering::metis: set_method(CHOLMOD_METIS); break;
+      case Ordering::nesdis: set_method(CHOLMOD_NESDIS); break;
+    }
+  }
+  void set_method(int method) {
+    common.nmethods = 1;
+    common.method[0].ordering = method;
+    common.postorder = 1;
+  }
+  ~Impl() {
+    if (factor) cholmod_free_factor(&factor, &common);
+    if (x) cholmod_free_dense(&x, &common);
+    if (y) cholmod_free_dense(&y, &common);
+    if (e) cholmod_free_dense(&e, &common);
+    cholmod_finish(&common);
+  }
+
+  // Throws on a fatal CHOLMOD status (negative); warnings are the caller's to interpret.
+  void check(const char* what) const {
+    if (common.status < 0) {
+      const char* reason = common.status == CHOLMOD_OUT_OF_MEMORY ? "out of memory"
+                           : common.status == CHOLMOD_TOO_LARGE   ? "problem too large"
+                           : common.status == CHOLMOD_INVALID     ? "invalid input"
+                                                                  : "internal failure";
+      throw SolverError(std::string("CHOLMOD ") + what + " failed: " + reason +
+                        " (status " + std::to_string(common.status) + ")");
+    }
+  }
+};
+
+namespace {
+
+// A non-owning CHOLMOD view of an Eigen lower-triangular sparse matrix.
+cholmod_sparse view_lower(const SparseMatrix& a) {
+  if (!a.isCompressed()) throw std::invalid_argument("SparseCholesky: matrix must be compressed");
+  if (a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: matrix must be square");
+  cholmod_sparse s{};
+  s.nrow = static_cast<size_t>(a.rows());
+  s.ncol = static_cast<size_t>(a.cols());
+  s.nzmax = static_cast<size_t>(a.nonZeros());
+  s.p = const_cast<int*>(a.outerIndexPtr());
+  s.i = const_cast<int*>(a.innerIndexPtr());
+  s.nz = nullptr;
+  s.x = const_cast<double*>(a.valuePtr());
+  s.z = nullptr;
+  s.stype = -1;  // lower triangle stored
+  s.itype = CHOLMOD_INT;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  return s;
+}
+
+}  // namespace
+
+SparseCholesky::SparseCholesky(Ordering ordering) : impl_(std::make_unique<Impl>(ordering)) {}
+SparseCholesky::~SparseCholesky() = default;
+SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
+SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
+
+bool SparseCholesky::analyzed() const { return impl_->factor != nullptr; }
+
+void SparseCholesky::analyze(const SparseMatrix& lower) {
+  if (impl_->factor) cholmod_free_factor(&impl_->factor, &impl_->common);
+  factorized_ = false;
+  n_ = static_cast<int>(lower.rows());
+  cholmod_sparse a = view_lower(lower);
+  impl_->factor = cholmod_analyze(&a, &impl_->common);
+  impl_->check("analysis");
+  if (!impl_->factor) throw SolverError("CHOLMOD analysis failed");
+}
+
+FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
+  if (!impl_->factor) analyze(lower);
+  if (lower.rows() != n_) throw std::invalid_argument("SparseCholesky: matrix size differs from the analysed one");
+  cholmod_sparse a = view_lower(lower);
+  cholmod_factorize(&a, impl_->factor, &impl_->common);
+  impl_->check("factorization");
+  FactorResult result;
+  if (impl_->common.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < static_cast<size_t>(n_)) {
+    factorized_ = false;
+    result.status = FactorStatus::not_positive_definite;
+    const auto* perm = static_cast<const int*>(impl_->factor->Perm);
+    const auto k = static_cast<int>(impl_->factor->minor);
+    result.column = perm ? perm[k] : k;
+    return result;
+  }
+  factorized_ = true;
+  return result;
+}
+
+void SparseCholesky::solve(const double* b, double* x, int ncols) {
+  if (!factorized_) throw std::logic_error("SparseCholesky::solve before a successful factorize");
+  if (n_ == 0) return;
+  cholmod_dense rhs{};
+  rhs.nrow = static_cast<size_t>(n_);
+  rhs.ncol = static_cast<size_t>(ncols);
+  rhs.nzmax = rhs.nrow * rhs.ncol;
+  rhs.d = rhs.nrow;
+  rhs.x = const_cast<double*>(b);
+  rhs.z = nullptr;
+  rhs.xtype = CHOLMOD_REAL;
+  rhs.dtype = CHOLMOD_DOUBLE;
+  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &rhs, nullptr, &impl_->x, nullptr, &impl_->y,
+                                &impl_->e, &impl_->common);
+  impl_->check("solve");
+  if (!ok) throw SolverError("CHOLMOD solve failed");
+  std::memcpy(x, impl_->x->x, sizeof(double) * rhs.nzmax);
+}
+
+Vector SparseCholesky::solve(const Vector& b) {
+  Vector x(b.size());
+  solve(b.data(), x.data(), 1);
+  return x;
+}
+
+PivotReport SparseCholesky::pivot_report(const SparseMatrix& lower) const {
+  PivotReport report;
+  const cholmod_factor* f = impl_->factor;
+  if (!factorized_ || !f) return report;
+  const auto* perm = static_cast<const int*>(f->Perm);
+  const auto* lx = static_cast<const double*>(f->x);
+  auto diag_of_a = [&](int col) {
+    // The diagonal is the first stored entry of a lower-triangular column when present.
+    const int p = lower.outerIndexPtr()[col];
+    return (p < lower.outerIndexPtr()[col + 1] && lower.innerIndexPtr()[p] == col) ? lower.valuePtr()[p] : 0.0;
+  };
+  auto consider = [&](int j, double ljj) {
+    const int col = perm ? perm[j] : j;
+    const double ajj = diag_of_a(col);
+    const double ratio = ajj > 0 ? ljj * ljj / ajj : 0.0;
+    if (report.column < 0 || ratio < report.min_ratio) report = {ratio, col};
+  };
+  if (f->is_super) {
+    const auto* super = static_cast<const int*>(f->super);
+    const auto* pi = static_cast<const int*>(f->pi);
+    const auto* px = static_cast<const int*>(f->px);
+    for (size_t s = 0; s < f->nsuper; ++s) {
+      const int k1 = super[s], k2 = super[s + 1];
+      const int nsrow = pi[s + 1] - pi[s];
+      for (int j = k1; j < k2; ++j) consider(j, lx[px[s] + (j - k1) + static_cast<std::ptrdiff_t>(j - k1) * nsrow]);
+    }
+  } else {
+    const auto* p = static_cast<const int*>(f->p);
+    for (int j = 0; j < n_; ++j) consider(j, lx[p[j]]);
+  }
+  return report;
+}
+
+std::size_t SparseCholesky::factor_nonzeros() const {
+  const cholmod_factor* f = impl_->factor;
+  if (!f) return 0;
+  return f->is_super ? f->xsize : f->nzmax;
+}
+
+double SparseCholesky::factor_flops() const { return impl_->common.fl; }
+
+std::size_t SparseCholesky::factor_bytes() const {
+  const cholmod_factor* f = impl_->factor;
+  if (!f) return 0;
+  if (f->is_super) return f->xsize * sizeof(double) + f->ssize * sizeof(int);
+  return f->nzmax * (sizeof(double) + sizeof(int));
+}
+
+std::string SparseCholesky::ordering_used() const {
+  const cholmod_factor* f = impl_->factor;
+  if (!f) return "none";
+  switch (f->ordering) {
+    case CHOLMOD_NATURAL: return "natural";
+    case CHOLMOD_GIVEN: return "given";
+    case CHOLMOD_AMD: return "amd";
+    case CHOLMOD_METIS: return "metis";
+    case CHOLMOD_NESDIS: return "nesdis";
+    case CHOLMOD_COLAMD: return "colamd";
+    case CHOLMOD_POSTORDERED: return "postordered";
+    default: return "other";
+  }
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,20 @@
+#include "core/sparse_kernels.hpp"
+
+#include "core/parallel.hpp"
+
+namespace dropgrid {
+
+void multiply_transposed(const SparseMatrix& a, const double* x, double* y, double alpha, double beta) {
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* values = a.valuePtr();
+  const std::ptrdiff_t cols = a.cols();
+#pragma omp parallel for schedule(static) if (a.nonZeros() > 4 * kParallelThreshold)
+  for (std::ptrdiff_t j = 0; j < cols; ++j) {
+    double sum = 0;
+    for (int p = outer[j]; p < outer[j + 1]; ++p) sum += values[p] * x[inner[p]];
+    y[j] = (beta == 0 ? 0.0 : beta * y[j]) + alpha * sum;
+  }
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,365 @@
+#include "io/model_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "io/yaml_field.hpp"
+
+namespace dropgrid {
+namespace {
+
+struct Material {
+  double E = 0;
+  std::optional<double> G;
+};
+
+class Reader {
+ public:
+  Reader(Model& model, SourceMap& sources) : m_(model), sources_(sources) {}
+
+  void read(const YAML::Node& root_node) {
+    YamlField root(root_node, "", sources_);
+    if (root.is_null() || (root.is_map() && root.size() == 0)) root.fail("the model is empty");
+    root.check_keys({"name", "units", "gravity", "materials", "sections", "nodes", "members", "springs", "dampers",
+                     "masses", "loads", "cushion_materials", "cushions", "drop", "damping", "analysis", "output"},
+                    {"units", "nodes"});
+    if (auto f = root.get("name")) m_.name = f->text();
+    m_.units = root.at("units").choice({"ips", "si"}) == "ips" ? UnitSystem::ips : UnitSystem::si;
+    m_.gravity = standard_gravity(m_.units);
+    std::optional<YamlField> gravity = root.get("gravity");
+    if (gravity) m_.gravity = gravity->nonnegative();
+
+    if (auto f = root.get("materials")) read_materials(*f);
+    if (auto f = root.get("sections")) read_sections(*f);
+    read_nodes(root.at("nodes"));
+    if (auto f = root.get("members")) read_members(*f);
+    if (auto f = root.get("springs")) read_links(*f, "k", [&](int a, int b, double v) { m_.springs.push_back({a, b, v}); });
+    if (auto f = root.get("dampers")) read_links(*f, "c", [&](int a, int b, double v) { m_.dampers.push_back({a, b, v}); });
+    if (auto f = root.get("masses")) read_masses(*f, gravity);
+    if (auto f = root.get("loads")) read_loads(*f);
+    if (auto f = root.get("analysis")) read_analysis(*f);
+    if (auto f = root.get("cushion_materials")) read_cushion_materials(*f);
+    if (auto f = root.get("cushions")) read_cushions(*f);
+    if (auto f = root.get("drop")) read_drop(*f);
+    if (auto f = root.get("damping")) read_damping(*f);
+    read_output(root.get("output"));
+  }
+
+ private:
+  // A node reference: an existing node id, returned as its index.
+  int node_ref(const YamlField& f) const {
+    const int id = f.positive_integer();
+    const int index = m_.node_index(id);
+    if (index < 0) f.fail("node " + std::to_string(id) + " does not exist");
+    return index;
+  }
+
+  std::pair<int, int> node_pair(const YamlField& f) const {
+    f.require_sequence();
+    if (f.size() != 2) f.fail("expected two node ids, got " + std::to_string(f.size()));
+    const auto items = f.items();
+    const int a = node_ref(items[0]);
+    const int b = node_ref(items[1]);
+    if (a == b) f.fail("both ends are node " + std::to_string(m_.nodes[a].id));
+    return {a, b};
+  }
+
+  void read_materials(const YamlField& f) {
+    for (auto& [name, value] : f.entries()) {
+      value.check_keys({"E", "G"}, {"E"});
+      Material mat;
+      mat.E = value.at("E").positive();
+      mat.G = value.optional_positive("G");
+      materials_[name.text()] = mat;
+    }
+  }
+
+  void read_sections(const YamlField& f) {
+    for (auto& [name, value] : f.entries()) {
+      value.check_keys({"material", "I", "J", "EI", "GJ"});
+      Section s;
+      s.name = name.text();
+      const bool by_material = value.has("material") || value.has("I") || value.has("J");
+      const bool by_rigidity = value.has("EI") || value.has("GJ");
+      if (by_material && by_rigidity) value.fail("give either material, I and J or the rigidities EI and GJ, not both");
+      if (by_rigidity) {
+        s.EI = value.at("EI").positive();
+        s.GJ = value.optional_nonnegative("GJ").value_or(0.0);
+      } else {
+        const YamlField mat_field = value.at("material");
+        const std::string mat_name = mat_field.text();
+        const auto it = materials_.find(mat_name);
+        if (it == materials_.end()) mat_field.fail("material '" + mat_name + "' is not defined under materials");
+        s.EI = it->second.E * value.at("I").positive();
+        const double J = value.optional_nonnegative("J").value_or(0.0);
+        if (J > 0) {
+          if (!it->second.G) value.at("J").fail("torsion J > 0 needs the shear modulus G of material '" + mat_name + "'");
+          s.GJ = *it->second.G * J;
+        }
+      }
+      section_index_[s.name] = static_cast<int>(m_.sections.size());
+      m_.sections.push_back(s);
+    }
+  }
+
+  void read_nodes(const YamlField& f) {
+    if (f.is_null() || (f.is_map() && f.size() == 0)) f.fail("the model has no nodes");
+    for (auto& [id_field, value] : f.entries()) {
+      Node n;
+      n.id = id_field.positive_integer();
+      value.require_sequence();
+      if (value.size() != 2) value.fail("expected [x, y], got " + std::to_string(value.size()) + " values");
+      const auto xy = value.items();
+      n.x = xy[0].number();
+      n.y = xy[1].number();
+      m_.nodes.push_back(n);
+    }
+    m_.index_nodes();
+  }
+
+  void read_members(const YamlField& f) {
+    for (const YamlField& item : f.items()) {
+      item.check_keys({"nodes", "section"}, {"nodes", "section"});
+      Member mem;
+      std::tie(mem.a, mem.b) = node_pair(item.at("nodes"));
+      const YamlField sec = item.at("section");
+      const auto it = section_index_.find(sec.text());
+      if (it == section_index_.end()) sec.fail("section '" + sec.text() + "' is not defined under sections");
+      mem.section = it->second;
+      const Node& a = m_.nodes[mem.a];
+      const Node& b = m_.nodes[mem.b];
+      if (std::hypot(b.x - a.x, b.y - a.y) == 0)
+        item.at("nodes").fail("member has zero length (nodes " + std::to_string(a.id) + " and " + std::to_string(b.id) +
+                              " are at the same point)");
+      m_.members.push_back(mem);
+    }
+  }
+
+  template <typename Add>
+  void read_links(const YamlField& f, const char* value_key, Add add) {
+    for (const YamlField& item : f.items()) {
+      item.check_keys({"nodes", value_key}, {"nodes", value_key});
+      const auto [a, b] = node_pair(item.at("nodes"));
+      add(a, b, item.at(value_key).positive());
+    }
+  }
+
+  void read_masses(const YamlField& f, const std::optional<YamlField>& gravity) {
+    for (const YamlField& item : f.items()) {
+      item.check_keys({"node", "weight", "mass", "Ix", "Iy"}, {"node"});
+      MassEntry e;
+      e.node = node_ref(item.at("node"));
+      if (item.has("weight") && item.has("mass")) item.fail("give weight or mass, not both");
+      if (!item.has("weight") && !item.has("mass") && !item.has("Ix") && !item.has("Iy"))
+        item.fail("a mass entry needs weight, mass, Ix or Iy");
+      if (auto w = item.get("weight")) {
+        const double weight = w->positive();
+        if (m_.gravity == 0)
+          (gravity ? *gravity : *w).fail("gravity is 0, so masses must be given as mass, not weight");
+        e.m = weight / m_.gravity;
+        e.given_as_weight = true;
+      }
+      if (auto m = item.get("mass")) e.m = m->positive();
+      e.Ix = item.optional_positive("Ix").value_or(0.0);
+      e.Iy = item.optional_positive("Iy").value_or(0.0);
+      m_.masses.push_back(e);
+    }
+  }
+
+  void read_loads(const YamlField& f) {
+    for (const YamlField& item : f.items()) {
+      item.check_keys({"node", "force"}, {"node", "force"});
+      m_.loads.push_back({node_ref(item.at("node")), item.at("force").number()});
+    }
+  }
+
+  void read_cushion_materials(const YamlField& f) {
+    for (auto& [name, value] : f.entries()) {
+      value.check_keys({"stress", "modulus", "densification_strain", "curve"});
+      CushionMaterial c;
+      c.name = name.text();
+      c.stress = value.optional_positive("stress");
+      c.modulus = value.optional_positive("modulus");
+      if (auto d = value.get("densification_strain")) {
+        const double e = d->positive();
+        if (e > 1) d->fail("a strain of at most 1 is expected, got " + d->text());
+        c.densification_strain = e;
+      }
+      if (auto curve = value.get("curve")) read_curve(*curve, c);
+      if (!c.stress && c.curve.empty()) value.fail("a cushion material needs a plateau stress or a curve");
+      cushion_material_index_[c.name] = static_cast<int>(m_.cushion_materials.size());
+      m_.cushion_materials.push_back(std::move(c));
+    }
+  }
+
+  static void read_curve(const YamlField& f, CushionMaterial& c) {
+    const auto points = f.items();
+    if (points.size() < 2) f.fail("a curve needs at least two [strain, stress] points");
+    for (const YamlField& p : points) {
+      p.require_sequence();
+      if (p.size() != 2) p.fail("expected [strain, stress]");
+      const auto v = p.items();
+      const double strain = v[0].nonnegative();
+      const double stress = v[1].nonnegative();
+      if (c.curve.empty() && strain != 0) v[0].fail("the curve must start at strain 0");
+      if (!c.curve.empty() && !(strain > c.curve.back().first))
+        v[0].fail("strains must be strictly increasing (" + v[0].text() + " follows " + std::to_string(c.curve.back().first) + ")");
+      c.curve.emplace_back(strain, stress);
+    }
+  }
+
+  static CushionLaw law_of(const YamlField& f) {
+    return f.choice({"report", "elastic_plastic"}) == "report" ? CushionLaw::report : CushionLaw::elastic_plastic;
+  }
+
+  void read_cushions(const YamlField& f) {
+    std::set<int> cushioned;
+    for (const YamlField& item : f.items()) {
+      item.check_keys({"node", "force", "area", "thickness", "material", "stroke", "gap", "law"}, {"node"});
+      Cushion c;
+      const YamlField node = item.at("node");
+      c.node = node_ref(node);
+      if (!cushioned.insert(c.node).second) node.fail("node " + std::to_string(m_.nodes[c.node].id) + " already has a pad (one pad per node)");
+      if (item.has("force") && item.has("material")) item.fail("give force or material, not both");
+      if (auto force = item.get("force")) {
+        c.force = force->positive();
+        for (const char* k : {"area", "thickness"})
+          if (auto x = item.get(k)) x->fail(std::string(k) + " applies to a pad of a cushion material, not to a force pad");
+      } else if (auto mat = item.get("material")) {
+        const auto it = cushion_material_index_.find(mat->text());
+        if (it == cushion_material_index_.end()) mat->fail("cushion material '" + mat->text() + "' is not defined under cushion_materials");
+        c.material = it->second;
+        c.area = item.at("area").positive();
+        c.thickness = item.at("thickness").positive();
+      } else {
+        item.fail("a pad needs a crush force or a material");
+      }
+      c.stroke = item.optional_positive("stroke");
+      c.gap = item.optional_nonnegative("gap").value_or(0.0);
+      if (auto law = item.get("law")) c.law = law_of(*law);
+
+      const CushionLaw law = c.law.value_or(m_.analysis.cushion_law);
+      if (c.material >= 0) {
+        const CushionMaterial& mat = m_.cushion_materials[c.material];
+        if (!c.stroke && mat.densification_strain) c.stroke = *c.thickness * *mat.densification_strain;
+        if (law == CushionLaw::elastic_plastic && !mat.modulus)
+          item.at("material").fail("law elastic_plastic needs the modulus of cushion material '" + mat.name + "'");
+      } else if (law == CushionLaw::elastic_plastic) {
+        item.fail("a force pad cannot use law elastic_plastic (it needs a material with a modulus)");
+      }
+      m_.cushions.push_back(c);
+    }
+  }
+
+  void read_drop(const YamlField& f) {
+    f.check_keys({"height", "velocity"});
+    if (f.has("height") == f.has("velocity")) f.fail("give either height or velocity");
+    m_.drop.given = true;
+    if (auto h = f.get("height")) {
+      m_.drop.height = h->nonnegative();
+      if (*m_.drop.height > 0 && m_.gravity == 0) h->fail("a drop height needs gravity > 0");
+      m_.drop.velocity = -std::sqrt(2 * m_.gravity * *m_.drop.height);
+    } else {
+      m_.drop.velocity = f.at("velocity").number();
+    }
+  }
+
+  void read_damping(const YamlField& f) {
+    f.check_keys({"alpha", "beta", "ratio", "f1", "f2"});
+    const bool rayleigh = f.has("alpha") || f.has("beta");
+    const bool modal = f.has("ratio") || f.has("f1") || f.has("f2");
+    if (rayleigh && modal) f.fail("give alpha and beta, or ratio, f1 and f2, not both");
+    Damping& d = m_.damping;
+    if (modal) {
+      const YamlField ratio = f.at("ratio");
+      d.ratio = ratio.nonnegative();
+      if (*d.ratio >= 1) ratio.fail("a damping ratio below 1 is expected, got " + ratio.text());
+      d.f1 = f.at("f1").positive();
+      const YamlField f2 = f.at("f2");
+      d.f2 = f2.positive();
+      if (!(*d.f2 > *d.f1)) f2.fail("f2 must be greater than f1");
+      // zeta(w) = alpha/(2w) + beta w/2 equal to ratio at w1 and w2.
+      const double w1 = 2 * std::numbers::pi * *d.f1, w2 = 2 * std::numbers::pi * *d.f2;
+      d.alpha = 2 * *d.ratio * w1 * w2 / (w1 + w2);
+      d.beta = 2 * *d.ratio / (w1 + w2);
+    } else {
+      d.alpha = f.optional_nonnegative("alpha").value_or(0.0);
+      d.beta = f.optional_nonnegative("beta").value_or(0.0);
+    }
+  }
+
+  void read_analysis(const YamlField& f) {
+    f.check_keys({"t_end", "output_interval", "integrator", "rtol", "atol", "h", "cushion_law"},
+                 {"t_end", "output_interval"});
+    Analysis& a = m_.analysis;
+    a.given = true;
+    a.t_end = f.at("t_end").positive();
+    const YamlField interval = f.at("output_interval");
+    a.output_interval = interval.positive();
+    if (a.output_interval > a.t_end) interval.fail("output_interval is longer than t_end");
+    if (auto i = f.get("integrator")) {
+      const std::string s = i->choice({"bdf", "adams", "erk", "rk4"});
+      a.integrator = s == "bdf" ? Integrator::bdf : s == "adams" ? Integrator::adams : s == "erk" ? Integrator::erk : Integrator::rk4;
+    }
+    if (auto r = f.get("rtol")) a.rtol = r->positive();
+    if (auto r = f.get("atol")) a.atol = r->positive();
+    a.h = f.optional_positive("h");
+    if (a.integrator == Integrator::rk4 && !a.h) f.fail("integrator rk4 needs the step h");
+    if (auto law = f.get("cushion_law")) a.cushion_law = law_of(*law);
+  }
+
+  void read_output(const std::optional<YamlField>& f) {
+    if (f) {
+      f->check_keys({"nodes"});
+      if (auto nodes = f->get("nodes")) {
+        std::set<int> seen;
+        for (const YamlField& item : nodes->items()) {
+          const int n = node_ref(item);
+          if (!seen.insert(n).second) item.fail("node " + std::to_string(m_.nodes[n].id) + " is listed twice");
+          m_.output_nodes.push_back(n);
+        }
+        return;
+      }
+    }
+    std::vector<char> has_mass(m_.nodes.size(), 0);
+    for (const MassEntry& e : m_.masses) has_mass[e.node] = 1;
+    for (std::size_t i = 0; i < m_.nodes.size(); ++i)
+      if (has_mass[i]) m_.output_nodes.push_back(static_cast<int>(i));
+  }
+
+  Model& m_;
+  SourceMap& sources_;
+  std::map<std::string, Material> materials_;
+  std::map<std::string, int> section_index_;
+  std::map<std::string, int> cushion_material_index_;
+};
+
+}  // namespace
+
+LoadedModel read_model_text(const std::string& text, const std::string& file_name) {
+  LoadedModel loaded{Model{}, SourceMap(file_name)};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const SourceLocation at = e.mark.is_null() ? SourceLocation{} : SourceLocation{e.mark.line + 1, e.mark.column + 1};
+    throw InputError(format_problem(file_name, at, "", "YAML syntax error: " + e.msg));
+  }
+  Reader(loaded.model, loaded.sources).read(root);
+  return loaded;
+}
+
+LoadedModel read_model_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the model file");
+  return read_model_text(text.str(), path);
+}
+
+}  // namespace dropgrid

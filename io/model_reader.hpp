@@ -1,0 +1,23 @@
+// Model reader: a YAML (or JSON) model file, as defined by ../shared/spec/model-format.md, into
+// a validated Model. All input is checked before anything is built; the first problem throws
+// InputError with one line "FILE:LINE:COLUMN: KEY: what is wrong".
+#pragma once
+
+#include <string>
+
+#include "core/model.hpp"
+#include "io/source_map.hpp"
+
+namespace dropgrid {
+
+struct LoadedModel {
+  Model model;
+  SourceMap sources;  // for errors that core/ finds later (ModelError carries a key path)
+};
+
+/// Reads and validates a model file.
+LoadedModel read_model_file(const std::string& path);
+/// Reads and validates model text; `file_name` is used in messages.
+LoadedModel read_model_text(const std::string& text, const std::string& file_name = "<model>");
+
+}  // namespace dropgrid

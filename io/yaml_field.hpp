@@ -1,0 +1,69 @@
+// YamlField: a YAML node together with its key path, for reading model files with errors that
+// name the file, line, column and key. Every accessor checks type and value and throws
+// InputError with a one-line message; every visited key is recorded in the SourceMap.
+#pragma once
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "io/input_error.hpp"
+#include "io/source_map.hpp"
+
+namespace dropgrid {
+
+class YamlField {
+ public:
+  YamlField(YAML::Node node, std::string key, SourceMap& sources);
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& key() const { return key_; }
+  SourceLocation location() const;
+  [[noreturn]] void fail(const std::string& message) const;
+
+  bool is_null() const { return node_.IsNull(); }
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  void require_map() const;
+  void require_sequence() const;
+
+  /// Checks a map's keys: each is one of `allowed`, none repeats, and all `required` are present.
+  void check_keys(std::initializer_list<std::string_view> allowed,
+                  std::initializer_list<std::string_view> required = {}) const;
+  bool has(std::string_view name) const;
+  std::optional<YamlField> get(std::string_view name) const;
+  YamlField at(std::string_view name) const;  // required key
+  /// Key/value pairs of a map (keys as fields for their own location); repeated keys are errors.
+  std::vector<std::pair<YamlField, YamlField>> entries() const;
+  /// Items of a sequence.
+  std::vector<YamlField> items() const;
+  std::size_t size() const { return node_.size(); }
+
+  /// A finite number (plain YAML scalar; quoted strings are not numbers).
+  double number() const;
+  double positive() const;     // > 0
+  double nonnegative() const;  // >= 0
+  /// A positive integer (node ids).
+  int positive_integer() const;
+  /// A scalar as text.
+  std::string text() const;
+  /// One of the given words.
+  std::string choice(std::initializer_list<std::string_view> words) const;
+
+  std::optional<double> optional_positive(std::string_view name) const;
+  std::optional<double> optional_nonnegative(std::string_view name) const;
+
+ private:
+  YamlField child(const YAML::Node& n, std::string key) const;
+
+  YAML::Node node_;
+  std::string key_;
+  SourceMap* sources_;
+};
+
+}  // namespace dropgrid

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs dropgrid's build dependencies from Debian packages. Idempotent: packages that are
+# already installed are left alone and no network is used when nothing is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # sparse/dense matrices
+  libsuitesparse-dev     # CHOLMOD
+  libopenblas-dev        # BLAS for CHOLMOD's supernodal factorization
+  libsundials-dev        # CVODE / ARKODE
+  libyaml-cpp-dev        # model files
+  libspectra-dev         # shift-invert Lanczos eigen-solver
+  nlohmann-json3-dev     # JSON result files
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo_cmd=""
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd="sudo"; fi
+  echo "setup: installing ${missing[*]}"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all dependencies present"
+fi
