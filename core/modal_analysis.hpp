@@ -26,7 +26,7 @@ struct ModalOptions {
   int count = 12;                            // lowest modes wanted
   ModalMethod method = ModalMethod::automatic;
   int dense_limit = 2000;                    // automatic: dense when n_massed <= this
-  std::optional<double> shift;               // Lanczos shift σ (ω² units, < 0); default from the scale
+  std::optional<double> shift = std::nullopt;  // Lanczos shift σ (ω² units, < 0); default from the scale
   double tolerance = 1e-10;                  // Lanczos convergence (relative, on the Ritz values)
 };
 
