@@ -110,7 +110,7 @@ class Reader {
     if (f.is_null() || (f.is_map() && f.size() == 0)) f.fail("the model has no nodes");
     for (auto& [id_field, value] : f.entries()) {
       Node n;
-      n.id = id_field.positive_integer();
+      n.id = id_field.positive_integer(/*quoted_ok=*/true);
       value.require_sequence();
       if (value.size() != 2) value.fail("expected [x, y], got " + std::to_string(value.size()) + " values");
       const auto xy = value.items();

@@ -132,8 +132,8 @@ double YamlField::nonnegative() const {
   return v;
 }
 
-int YamlField::positive_integer() const {
-  if (!node_.IsScalar() || node_.Tag() == "!") fail("expected a positive integer, got " + shown(node_));
+int YamlField::positive_integer(bool quoted_ok) const {
+  if (!node_.IsScalar() || (node_.Tag() == "!" && !quoted_ok)) fail("expected a positive integer, got " + shown(node_));
   const std::string& s = node_.Scalar();
   std::size_t used = 0;
   long v = 0;

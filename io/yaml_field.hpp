@@ -48,8 +48,8 @@ class YamlField {
   double number() const;
   double positive() const;     // > 0
   double nonnegative() const;  // >= 0
-  /// A positive integer (node ids).
-  int positive_integer() const;
+  /// A positive integer (node ids). Map keys may be quoted (JSON quotes every key).
+  int positive_integer(bool quoted_ok = false) const;
   /// A scalar as text.
   std::string text() const;
   /// One of the given words.
