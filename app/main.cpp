@@ -6,10 +6,12 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace dropgrid;
+  enable_huge_pages(argc, argv);
   CLI::App cli{"dropgrid: airdrop impact of lumped-mass grid structures on crushable cushions"};
   cli.set_version_flag("--version", "dropgrid 0.1.0");
   cli.require_subcommand(1);

@@ -1,1 +1,7 @@
-
+# Google Benchmark programs (DROPGRID_BUILD_BENCHMARKS). Run from the build folder, e.g.
+#   ./benchmarks/bench_foundation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+find_package(benchmark REQUIRED)
+add_executable(bench_foundation bench_foundation.cpp peak_memory.cpp)
+target_include_directories(bench_foundation PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_foundation PRIVATE dropgrid_core benchmark::benchmark OpenMP::OpenMP_CXX)
+dropgrid_target_defaults(bench_foundation)

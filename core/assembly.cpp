@@ -1,5 +1,6 @@
 #include "core/assembly.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <vector>
@@ -9,10 +10,9 @@
 namespace dropgrid {
 namespace {
 
-using Triplet = Eigen::Triplet<double, int>;
-
-// Elements per block: the unit of parallel work and of the deterministic summation order.
-constexpr std::size_t kBlock = 2048;
+constexpr int kMaxDofs = 6;
+// Elements whose matrices are evaluated together (in parallel) before being added in order.
+constexpr std::size_t kChunk = 8192;
 
 ElementMatrix element_matrix(const Element& e, Contribution kind) {
   switch (kind) {
@@ -25,53 +25,168 @@ ElementMatrix element_matrix(const Element& e, Contribution kind) {
   return ElementMatrix();
 }
 
-void scatter_lower(const Element& e, const DofMap& dofs, Contribution kind, std::vector<Triplet>& out) {
-  if (!e.contributes(kind)) return;
-  std::array<int, 6> eq{};
-  const int n = e.size();
-  dofs.gather(e, std::span<int>(eq.data(), static_cast<std::size_t>(n)));
-  const ElementMatrix m = element_matrix(e, kind);
-  for (int j = 0; j < n; ++j) {
-    if (eq[j] < 0) continue;
-    for (int i = 0; i < n; ++i) {
-      if (eq[i] < eq[j] || m(i, j) == 0) continue;  // lower triangle; skip exact zeros
-      out.emplace_back(eq[i], eq[j], m(i, j));
+// Equation numbers of the selected elements, kMaxDofs per element (-1 = unused or inactive).
+struct EquationTable {
+  std::vector<const Element*> elements;
+  std::vector<int> eq;
+  const int* of(std::size_t e) const { return eq.data() + e * kMaxDofs; }
+};
+
+EquationTable equation_table(const ElementList& all, const DofMap& dofs, Contribution kind) {
+  EquationTable t;
+  for (const auto& e : all)
+    if (e->contributes(kind)) t.elements.push_back(e.get());
+  t.eq.assign(t.elements.size() * kMaxDofs, -1);
+  const auto n = static_cast<std::ptrdiff_t>(t.elements.size());
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (std::ptrdiff_t e = 0; e < n; ++e) {
+    const Element& el = *t.elements[static_cast<std::size_t>(e)];
+    dofs.gather(el, std::span<int>(t.eq.data() + e * kMaxDofs, static_cast<std::size_t>(el.size())));
+  }
+  return t;
+}
+
+// For every equation, the elements touching it, in increasing element order (counting sort).
+struct Incidence {
+  std::vector<int> start;     // n + 1
+  std::vector<int> elements;  // element positions in the EquationTable
+};
+
+Incidence incidence(const EquationTable& t, int n) {
+  Incidence inc;
+  inc.start.assign(static_cast<std::size_t>(n) + 1, 0);
+  const std::size_t ne = t.elements.size();
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int i = 0; i < kMaxDofs; ++i)
+      if (const int q = t.of(e)[i]; q >= 0) ++inc.start[static_cast<std::size_t>(q) + 1];
+  for (int j = 0; j < n; ++j) inc.start[static_cast<std::size_t>(j) + 1] += inc.start[static_cast<std::size_t>(j)];
+  inc.elements.resize(static_cast<std::size_t>(inc.start.back()));
+  std::vector<int> next(inc.start.begin(), inc.start.end() - 1);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int i = 0; i < kMaxDofs; ++i)
+      if (const int q = t.of(e)[i]; q >= 0) inc.elements[static_cast<std::size_t>(next[static_cast<std::size_t>(q)]++)] = static_cast<int>(e);
+  return inc;
+}
+
+// Sorted rows >= j of column j: the diagonal and every equation that shares an element with j.
+void column_rows(const EquationTable& t, const Incidence& inc, int j, std::vector<int>& rows) {
+  rows.clear();
+  rows.push_back(j);
+  for (int p = inc.start[static_cast<std::size_t>(j)]; p < inc.start[static_cast<std::size_t>(j) + 1]; ++p) {
+    const int* eq = t.of(static_cast<std::size_t>(inc.elements[static_cast<std::size_t>(p)]));
+    for (int i = 0; i < kMaxDofs; ++i)
+      if (eq[i] > j) rows.push_back(eq[i]);
+  }
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+}
+
+// Lower-triangular pattern from element connectivity (values zero).
+SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
+  std::vector<int> counts(static_cast<std::size_t>(n) + 1, 0);
+#pragma omp parallel if (n > kParallelThreshold)
+  {
+    std::vector<int> rows;
+#pragma omp for schedule(static)
+    for (int j = 0; j < n; ++j) {
+      column_rows(t, inc, j, rows);
+      counts[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size());
     }
   }
+  for (int j = 0; j < n; ++j) counts[static_cast<std::size_t>(j) + 1] += counts[static_cast<std::size_t>(j)];
+  SparseMatrix a(n, n);
+  a.resizeNonZeros(counts.back());
+  std::copy(counts.begin(), counts.end(), a.outerIndexPtr());
+  int* inner = a.innerIndexPtr();
+  double* values = a.valuePtr();
+#pragma omp parallel if (n > kParallelThreshold)
+  {
+    std::vector<int> rows;
+#pragma omp for schedule(static)
+    for (int j = 0; j < n; ++j) {
+      column_rows(t, inc, j, rows);
+      std::copy(rows.begin(), rows.end(), inner + counts[static_cast<std::size_t>(j)]);
+    }
+  }
+  std::fill(values, values + counts.back(), 0.0);
+  return a;
+}
+
+// Adds the selected elements' lower triangles into the pattern, in element order.
+void add_values(const EquationTable& t, Contribution kind, SparseMatrix& a) {
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  double* values = a.valuePtr();
+  constexpr int kLower = kMaxDofs * kMaxDofs;
+  std::vector<double> buffer(kChunk * kLower);
+  const std::size_t ne = t.elements.size();
+  for (std::size_t first = 0; first < ne; first += kChunk) {
+    const auto count = static_cast<std::ptrdiff_t>(std::min(kChunk, ne - first));
+#pragma omp parallel for schedule(static) if (count > 1024)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const ElementMatrix m = element_matrix(*t.elements[first + static_cast<std::size_t>(k)], kind);
+      double* out = buffer.data() + k * kLower;
+      for (int j = 0; j < m.cols(); ++j)
+        for (int i = 0; i < m.rows(); ++i) out[j * kMaxDofs + i] = m(i, j);
+    }
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const std::size_t e = first + static_cast<std::size_t>(k);
+      const int* eq = t.of(e);
+      const int n = t.elements[e]->size();
+      const double* m = buffer.data() + k * kLower;
+      for (int j = 0; j < n; ++j) {
+        if (eq[j] < 0) continue;
+        const int* col_begin = inner + outer[eq[j]];
+        const int* col_end = inner + outer[eq[j] + 1];
+        for (int i = 0; i < n; ++i) {
+          if (eq[i] < eq[j]) continue;
+          const double v = m[j * kMaxDofs + i];
+          if (v == 0) continue;
+          const int* at = std::lower_bound(col_begin, col_end, eq[i]);
+          assert(at != col_end && *at == eq[i]);
+          values[at - inner] += v;
+        }
+      }
+    }
+  }
+}
+
+// Removes off-diagonal entries that are exactly zero (e.g. the w-rx coupling of a member along x),
+// so that the pattern is the true one and CHOLMOD's fill-reducing ordering sees it.
+void drop_exact_zeros(SparseMatrix& a) {
+  int* outer = a.outerIndexPtr();
+  int* inner = a.innerIndexPtr();
+  double* values = a.valuePtr();
+  int out = 0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    const int begin = outer[j], end = outer[j + 1];
+    outer[j] = out;
+    for (int p = begin; p < end; ++p)
+      if (values[p] != 0 || inner[p] == j) {
+        inner[out] = inner[p];
+        values[out] = values[p];
+        ++out;
+      }
+  }
+  outer[a.cols()] = out;
+  a.data().resize(out);
 }
 
 }  // namespace
 
 SparseMatrix assemble_lower(const ElementList& elements, const DofMap& dofs, Contribution kind) {
-  const std::size_t n_blocks = (elements.size() + kBlock - 1) / kBlock;
-  std::vector<std::vector<Triplet>> blocks(n_blocks);
-  const auto nb = static_cast<std::ptrdiff_t>(n_blocks);
-#pragma omp parallel for schedule(dynamic, 1) if (static_cast<std::ptrdiff_t>(elements.size()) > kParallelThreshold)
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
-    const std::size_t first = static_cast<std::size_t>(b) * kBlock;
-    const std::size_t last = std::min(first + kBlock, elements.size());
-    std::vector<Triplet>& out = blocks[static_cast<std::size_t>(b)];
-    out.reserve((last - first) * 21);
-    for (std::size_t e = first; e < last; ++e) scatter_lower(*elements[e], dofs, kind, out);
-  }
-
-  std::size_t total = static_cast<std::size_t>(dofs.n_active());
-  for (const auto& b : blocks) total += b.size();
-  std::vector<Triplet> all;
-  all.reserve(total);
-  for (int i = 0; i < dofs.n_active(); ++i) all.emplace_back(i, i, 0.0);  // complete diagonal
-  for (auto& b : blocks) {
-    all.insert(all.end(), b.begin(), b.end());
-    std::vector<Triplet>().swap(b);
-  }
-  SparseMatrix lower(dofs.n_active(), dofs.n_active());
-  lower.setFromTriplets(all.begin(), all.end());
-  return lower;
+  const int n = dofs.n_active();
+  const EquationTable table = equation_table(elements, dofs, kind);
+  const Incidence inc = incidence(table, n);
+  SparseMatrix a = pattern(table, inc, n);
+  add_values(table, kind, a);
+  drop_exact_zeros(a);
+  return a;
 }
 
 Vector assemble_load(const ElementList& elements, const DofMap& dofs) {
   Vector f = Vector::Zero(dofs.n_active());
-  std::array<int, 6> eq{};
+  std::array<int, kMaxDofs> eq{};
   for (const auto& e : elements) {
     if (!e->contributes(Contribution::load)) continue;
     dofs.gather(*e, std::span<int>(eq.data(), static_cast<std::size_t>(e->size())));

@@ -7,7 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/blas_threads.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace dropgrid {
 
@@ -124,7 +126,10 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
   if (!impl_->factor) analyze(lower);
   if (lower.rows() != n_) throw std::invalid_argument("SparseCholesky: matrix size differs from the analysed one");
   cholmod_sparse a = view_lower(lower);
-  cholmod_factorize(&a, impl_->factor, &impl_->common);
+  {
+    const BlasThreadScope threaded_blas(max_threads());  // BLAS-3 on supernodes: threads pay
+    cholmod_factorize(&a, impl_->factor, &impl_->common);
+  }
   impl_->check("factorization");
   FactorResult result;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < static_cast<size_t>(n_)) {
@@ -151,6 +156,7 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
   rhs.z = nullptr;
   rhs.xtype = CHOLMOD_REAL;
   rhs.dtype = CHOLMOD_DOUBLE;
+  const BlasThreadScope serial_blas(1);  // BLAS-2 sweeps: threads only add synchronisation
   const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &rhs, nullptr, &impl_->x, nullptr, &impl_->y,
                                 &impl_->e, &impl_->common);
   impl_->check("solve");

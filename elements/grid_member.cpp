@@ -21,49 +21,56 @@ GridMember::GridMember(int a, int b, double xa, double ya, double xb, double yb,
   s_ = (yb - ya) / length_;
 }
 
-ElementMatrix GridMember::local_stiffness() const {
-  const double L = length_;
-  const double kb = EI_ / (L * L * L);
-  const double kt = GJ_ / L;
-  ElementMatrix k = ElementMatrix::Zero(6, 6);
-  // Bending on (w_a, b_a, w_b, b_b) = local indices (0, 2, 3, 5).
-  const int w_a = 0, t_a = 1, b_a = 2, w_b = 3, t_b = 4, b_b = 5;
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// Fixed-size 6x6 arithmetic: this runs once per member and assembly, so it is kept cheap.
+Matrix6 local_matrix(double L, double EI, double GJ) {
+  const double kb = EI / (L * L * L);
+  const double kt = GJ / L;
+  Matrix6 k = Matrix6::Zero();
+  // Bending on (w_a, b_a, w_b, b_b) = local indices (0, 2, 3, 5); b = -dw/dx'.
+  const int bend[4] = {0, 2, 3, 5};
   const double kbend[4][4] = {{12, -6 * L, -12, -6 * L},
                               {-6 * L, 4 * L * L, 6 * L, 2 * L * L},
                               {-12, 6 * L, 12, 6 * L},
                               {-6 * L, 2 * L * L, 6 * L, 4 * L * L}};
-  const int bend[4] = {w_a, b_a, w_b, b_b};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) k(bend[i], bend[j]) = kb * kbend[i][j];
-  k(t_a, t_a) = kt;
-  k(t_b, t_b) = kt;
-  k(t_a, t_b) = -kt;
-  k(t_b, t_a) = -kt;
+  // Torsion on (t_a, t_b) = local indices (1, 4).
+  k(1, 1) = k(4, 4) = kt;
+  k(1, 4) = k(4, 1) = -kt;
   return k;
 }
 
-ElementMatrix GridMember::transformation() const {
-  ElementMatrix t = ElementMatrix::Zero(6, 6);
-  for (int n = 0; n < 2; ++n) {
-    const int o = 3 * n;
+Matrix6 rotation(double c, double s) {
+  Matrix6 t = Matrix6::Zero();
+  for (int o : {0, 3}) {
     t(o, o) = 1;
-    t(o + 1, o + 1) = c_;
-    t(o + 1, o + 2) = s_;
-    t(o + 2, o + 1) = -s_;
-    t(o + 2, o + 2) = c_;
+    t(o + 1, o + 1) = c;
+    t(o + 1, o + 2) = s;
+    t(o + 2, o + 1) = -s;
+    t(o + 2, o + 2) = c;
   }
   return t;
 }
 
+}  // namespace
+
+ElementMatrix GridMember::local_stiffness() const { return local_matrix(length_, EI_, GJ_); }
+
+ElementMatrix GridMember::transformation() const { return rotation(c_, s_); }
+
 ElementMatrix GridMember::stiffness() const {
-  const ElementMatrix t = transformation();
-  ElementMatrix k = t.transpose() * local_stiffness() * t;
+  const Matrix6 t = rotation(c_, s_);
+  const Matrix6 k = t.transpose() * local_matrix(length_, EI_, GJ_) * t;
   // Exact symmetry (the triple product is symmetric only up to rounding).
-  return (0.5 * (k + k.transpose())).eval();
+  return 0.5 * (k + k.transpose());
 }
 
 MemberEndForces GridMember::end_forces(const ElementVector& u) const {
-  const ElementVector f = local_stiffness() * (transformation() * u);
+  const Eigen::Matrix<double, 6, 1> f = local_matrix(length_, EI_, GJ_) * (rotation(c_, s_) * u);
   return {f(0), f(1), f(2), f(3), f(4), f(5)};
 }
 

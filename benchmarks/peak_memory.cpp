@@ -1,0 +1,13 @@
+#include "benchmarks/peak_memory.hpp"
+
+#include <sys/resource.h>
+
+namespace dropgrid::bench {
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace dropgrid::bench
