@@ -11,7 +11,7 @@ struct ModesArgs {
   int count = 12;
   std::string out = ".";
   std::string method = "auto";
-  std::string ordering = "auto";
+  std::string ordering = "amd";
   double shift_hz = 0;  // 0 = default shift
 };
 

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   modes_cmd->add_option("--out", modes.out, "folder for modes.json (default: current folder)");
   modes_cmd->add_option("--method", modes.method, "eigen-solver: auto, dense or lanczos")
       ->check(CLI::IsMember({"auto", "dense", "lanczos"}));
-  modes_cmd->add_option("--ordering", modes.ordering, "fill-reducing ordering of CHOLMOD: auto, amd, metis, nesdis")
+  modes_cmd->add_option("--ordering", modes.ordering, "fill-reducing ordering of CHOLMOD: amd (default), metis, nesdis or auto")
       ->check(CLI::IsMember({"auto", "amd", "metis", "nesdis"}));
   modes_cmd->add_option("--shift-hz", modes.shift_hz, "Lanczos shift as a frequency in Hz (sigma = -(2 pi f)^2)")
       ->check(CLI::PositiveNumber);

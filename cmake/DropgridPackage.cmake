@@ -4,6 +4,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+set_target_properties(dropgrid_sundials PROPERTIES EXPORT_NAME sundials)
 install(TARGETS dropgrid_elements dropgrid_core dropgrid_io dropgrid_sundials dropgrid
         EXPORT dropgridTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

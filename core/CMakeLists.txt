@@ -11,3 +11,4 @@ target_link_libraries(dropgrid_core
   PUBLIC dropgrid_elements Eigen3::Eigen dropgrid_sundials
   PRIVATE CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 dropgrid_target_defaults(dropgrid_core)
+set_target_properties(dropgrid_core PROPERTIES EXPORT_NAME core)

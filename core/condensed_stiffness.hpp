@@ -38,7 +38,7 @@ class CondensedStiffness {
   static constexpr double kSingularPivotRatio = 1e-10;
 
   /// Splits `lower` (lower triangle in DofMap numbering) at n1 and factors K22.
-  CondensedStiffness(const SparseMatrix& lower, int n1, Ordering ordering = Ordering::automatic);
+  CondensedStiffness(const SparseMatrix& lower, int n1, Ordering ordering = Ordering::amd);
 
   int n1() const { return blocks_.n1(); }
   int n2() const { return blocks_.n2(); }

@@ -31,7 +31,7 @@ class ShiftInvertOperator {
 
   ShiftInvertOperator(const StructuralSystem& system, const Vector& sqrt_m)
       : k_lower_(system.stiffness_lower()), m_lower_(system.mass_lower()), sqrt_m_(sqrt_m),
-        n1_(static_cast<int>(sqrt_m.size())), work_(Vector::Zero(k_lower_.rows())) {}
+        n1_(static_cast<int>(sqrt_m.size())), factor_(system.options().ordering), work_(Vector::Zero(k_lower_.rows())) {}
 
   Eigen::Index rows() const { return n1_; }
   Eigen::Index cols() const { return n1_; }

@@ -47,7 +47,7 @@ struct PivotReport {
 
 class SparseCholesky {
  public:
-  explicit SparseCholesky(Ordering ordering = Ordering::automatic);
+  explicit SparseCholesky(Ordering ordering = Ordering::amd);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;

@@ -30,6 +30,7 @@ void check_structure(const Model& model, const DofMap& dofs) {
 
 StructuralSystem::StructuralSystem(const Model& model, SystemOptions options)
     : model_(&model),
+      options_(options),
       elements_(build_elements(model)),
       dofs_(DofMap::build(elements_, static_cast<int>(model.nodes.size()))) {
   check_structure(model, dofs_);

@@ -21,7 +21,9 @@
 namespace dropgrid {
 
 struct SystemOptions {
-  Ordering ordering = Ordering::automatic;  // fill-reducing ordering of K22
+  // Fill-reducing ordering of every CHOLMOD factorization. AMD analyses a 2D grid about 10x
+  // faster than METIS for ~20% more fill and the same solve time (bench_foundation).
+  Ordering ordering = Ordering::amd;
 };
 
 class StructuralSystem {
@@ -43,12 +45,14 @@ class StructuralSystem {
   const Vector& loads() const { return loads_; }
 
   CondensedStiffness& condensed() { return *condensed_; }
+  const SystemOptions& options() const { return options_; }
 
   /// "node 12, rx" for a global equation number.
   std::string describe(int equation) const;
 
  private:
   const Model* model_;
+  SystemOptions options_;
   ElementList elements_;
   DofMap dofs_;
   SparseMatrix k_lower_, m_lower_, c_lower_;

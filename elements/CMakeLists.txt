@@ -5,3 +5,4 @@ target_include_directories(dropgrid_elements PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dropgrid>)
 target_link_libraries(dropgrid_elements PUBLIC Eigen3::Eigen)
 dropgrid_target_defaults(dropgrid_elements)
+set_target_properties(dropgrid_elements PROPERTIES EXPORT_NAME elements)

@@ -5,3 +5,4 @@ target_include_directories(dropgrid_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dropgrid>)
 target_link_libraries(dropgrid_io PUBLIC dropgrid_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 dropgrid_target_defaults(dropgrid_io)
+set_target_properties(dropgrid_io PROPERTIES EXPORT_NAME io)

@@ -1,0 +1,30 @@
+# Runs a command and checks its exit status and output (ctest cannot check both at once).
+#   cmake -DCOMMAND="prog|arg|..." -DEXPECT_STATUS=1 -DEXPECT_OUTPUT=regex [-DEXPECT_ABSENT=file]
+#         [-DEXPECT_FILE=file] [-DWORKDIR=dir] -P run_and_check.cmake
+if(WORKDIR)
+  file(REMOVE_RECURSE "${WORKDIR}")
+  file(MAKE_DIRECTORY "${WORKDIR}")
+endif()
+string(REPLACE "|" ";" COMMAND "${COMMAND}")  # arguments arrive joined by |
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY "${WORKDIR}")
+set(all "${out}${err}")
+if(NOT "${status}" STREQUAL "${EXPECT_STATUS}")
+  message(FATAL_ERROR "exit status ${status}, expected ${EXPECT_STATUS}; output:\n${all}")
+endif()
+if(DEFINED EXPECT_OUTPUT AND NOT all MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "output does not match '${EXPECT_OUTPUT}':\n${all}")
+endif()
+if(DEFINED EXPECT_LINES)
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines n)
+  if(NOT n EQUAL EXPECT_LINES)
+    message(FATAL_ERROR "expected ${EXPECT_LINES} line(s) on stderr, got ${n}:\n${err}")
+  endif()
+endif()
+if(DEFINED EXPECT_ABSENT AND EXISTS "${WORKDIR}/${EXPECT_ABSENT}")
+  message(FATAL_ERROR "${EXPECT_ABSENT} was written although the command failed")
+endif()
+if(DEFINED EXPECT_FILE AND NOT EXISTS "${WORKDIR}/${EXPECT_FILE}")
+  message(FATAL_ERROR "${EXPECT_FILE} was not written")
+endif()
