@@ -41,6 +41,8 @@ int run_modes(const ModesArgs& args) {
       std::printf("%6d  %14.6g\n", i + 1, modes.frequency_hz(i));
   }
   std::printf("rigid-body modes: %d\n", modes.rigid_modes);
+  if (modes.omega2.size() < args.count)
+    std::printf("(the model has only %d massed DOFs, so only %d modes)\n", system->n_massed(), static_cast<int>(modes.omega2.size()));
   write_modes_json(args.out, *system, modes);
   std::printf("wrote %s/modes.json\n", args.out.c_str());
   return 0;

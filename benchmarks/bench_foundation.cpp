@@ -6,6 +6,7 @@
 //   BM_KStarApply     one application y = K* x
 // Counters: dofs, nnz_L (factor non-zeros), factor_MiB, peak_rss_MiB (of the whole process so far:
 // run one size alone, e.g. --benchmark_filter='/300$', for its own peak).
+//   BM_LanczosModes   the lowest 20 natural frequencies by shift-invert Lanczos
 // Targets (300x300, 270,000 DOFs, 2 cores): setup < 1.5 s, peak memory < 1 GiB, K* < 25 ms.
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@
 #include "core/condensed_stiffness.hpp"
 #include "core/grid_generator.hpp"
 #include "core/huge_pages.hpp"
+#include "core/modal_analysis.hpp"
 #include "core/structural_system.hpp"
 
 namespace dropgrid {
@@ -83,6 +85,26 @@ void BM_KStarApply(benchmark::State& state) {
   }
   report_factor(state, s);
 }
+
+// The lowest 20 modes by shift-invert Lanczos (one CHOLMOD factorization of K - sigma M, then
+// one solve per Lanczos step). Target: seconds for a 100,000-node grid (316 x 316).
+void BM_LanczosModes(benchmark::State& state) {
+  const Model m = make_grid_model({.nx = static_cast<int>(state.range(0)), .ny = static_cast<int>(state.range(0)), .pad_every = 0});
+  StructuralSystem s(m);
+  int applications = 0;
+  for (auto _ : state) {
+    ModalOptions o;
+    o.count = 20;
+    o.method = ModalMethod::lanczos;
+    const ModalResult r = compute_modes(s, o);
+    applications = r.operator_applications;
+    if (r.rigid_modes != 3) state.SkipWithError("expected 3 rigid-body modes");
+  }
+  state.counters["dofs"] = s.dofs().n_active();
+  state.counters["solves"] = applications;
+  state.counters["peak_rss_MiB"] = bench::peak_rss_mib();
+}
+BENCHMARK(BM_LanczosModes)->Arg(100)->Arg(316)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 #define DROPGRID_SIZES ->Arg(10)->Arg(30)->Arg(100)->Arg(200)->Arg(300)->Unit(benchmark::kMillisecond)->UseRealTime()
 BENCHMARK(BM_Assemble) DROPGRID_SIZES;

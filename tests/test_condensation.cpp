@@ -117,6 +117,28 @@ TEST(Mechanism, InclinedMemberWithoutTorsionFreeToRotateAboutItsAxis) {
   }
 }
 
+TEST(Mechanism, FreeEndOfInclinedCantileverWithoutTorsion) {
+  // A held line (torsion, roll held by Ix at node 1) with a J = 0 member at 30° sticking out to a
+  // mass at node 20: the free end's rotation about the member's own axis is held by nothing.
+  Model m = testing::line_model(4, 12, 1e6, 5e5, 0.02);
+  m.masses.push_back({0, 0, 2.0, 0, false});
+  m.sections.push_back({"no torsion", 1e6, 0});
+  m.nodes.push_back({20, 12 + 10 * std::cos(M_PI / 6), 10 * std::sin(M_PI / 6)});
+  m.index_nodes();
+  m.members.push_back({1, 5, 1});
+  m.masses.push_back({5, 0.02, 0, 0, false});
+  try {
+    StructuralSystem s(m);
+    FAIL() << "expected a mechanism";
+  } catch (const MechanismError& e) {
+    EXPECT_EQ(e.node_id(), 20) << e.what();
+    EXPECT_TRUE(e.dof() == "rx" || e.dof() == "ry") << e.what();
+  }
+  // With torsion in that member the structure is sound.
+  m.members.back().section = 0;
+  EXPECT_NO_THROW(StructuralSystem s(m));
+}
+
 TEST(Mechanism, LoadedNodeWithoutStiffnessOrMass) {
   // A load activates a node's w; with no stiffness and no mass it is a massless mechanism.
   Model m = testing::line_model(2, 12, 1e6, 0, 0.02);
