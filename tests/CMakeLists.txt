@@ -60,3 +60,4 @@ add_test(NAME package.find_package
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package PROPERTIES LABELS package)
 endif()
+dropgrid_add_test(test_drop test_drop.cpp)

@@ -1,0 +1,278 @@
+#include "core/drop_problem.hpp"
+
+#include <cmath>
+
+#include "core/assembly.hpp"
+#include "core/error.hpp"
+#include "core/sparse_kernels.hpp"
+
+namespace dropgrid {
+
+DropProblem::DropProblem(StructuralSystem& system)
+    : system_(&system),
+      cs_(&system.condensed()),
+      n1_(system.n_massed()),
+      n2_(system.n_massless()),
+      m_(system.condensed_mass()),
+      alpha_(system.model().damping.alpha),
+      beta_(system.model().damping.beta),
+      newton_factor_(system.options().ordering) {
+  const Model& model = system.model();
+  const DofMap& dofs = system.dofs();
+  // Gravity on every massed w, plus the constant loads.
+  f_const_ = system.loads();
+  for (int i = 0; i < n1_; ++i)
+    if (dofs.dof(i).dof == Dof::w) f_const_(i) -= m_(i) * model.gravity;
+
+  c_d_ = symmetric_from_lower(SparseMatrix(system.damping_lower().topLeftCorner(n1_, n1_)));
+  has_dashpots_ = c_d_.nonZeros() > 0 && c_d_.cwiseAbs().sum() > 0;
+
+  for (int p = 0; p < static_cast<int>(model.cushions.size()); ++p) {
+    pads_.emplace_back(model, p);
+    pad_eq_.push_back(dofs.index(pads_.back().node(), Dof::w));
+  }
+  bool massless_pads = false;
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    if (pad_eq_[p] >= n1_) {
+      massless_pads = true;
+      const Cushion& c = model.cushions[p];
+      if (c.material >= 0 && !model.cushion_materials[static_cast<std::size_t>(c.material)].curve.empty())
+        throw ModelError("cushions[" + std::to_string(p) + "].material",
+                         "a crush curve on a massless node (node " + std::to_string(pads_[p].node_id()) +
+                             ") is not supported yet; give the node mass or use a plateau stress");
+    }
+  }
+  const bool massless_loads = n2_ > 0 && f_const_.tail(n2_).cwiseAbs().maxCoeff() > 0;
+  need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
+
+  f_.resize(dofs.n_active());
+  rhs2_.resize(n2_);
+  q2_ = Vector::Zero(n2_);
+  v2_ = Vector::Zero(n2_);
+  r1_.resize(n1_);
+  kv_.resize(n1_);
+  cv_.resize(n1_);
+  x2_.resize(n2_, 2);
+  newton_rhs_.resize(dofs.n_active());
+}
+
+void DropProblem::total_force(const double* q, Vector& f) const {
+  f = f_const_;
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double w = eq < n1_ ? q[eq] : 0.0;  // massless pads: constant force, w not needed
+    f(eq) += pads_[p].force(pads_[p].compression(w));
+  }
+}
+
+void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
+  if (n2_ == 0) return;
+  const PartitionedMatrix& b = cs_->blocks();
+  // Column 0: f2 - K21 q; column 1: -K21 v.
+  multiply_transposed(b.k12, q, x2_.col(0).data(), -1.0, 0.0);
+  x2_.col(0) += f.tail(n2_);
+  const int cols = want_v2 ? 2 : 1;
+  if (want_v2) multiply_transposed(b.k12, v, x2_.col(1).data(), -1.0, 0.0);
+  const_cast<SparseCholesky&>(cs_->k22_factor()).solve(x2_.data(), x2_.data(), cols);
+  q2_ = x2_.col(0);
+  if (want_v2) v2_ = x2_.col(1);
+}
+
+void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
+  const double* q = y;
+  const double* v = y + n1_;
+  const PartitionedMatrix& b = cs_->blocks();
+  total_force(q, f_);
+  massless(q, v, f_, need_v2_);
+
+  // r1 = f1 - K11 q - K12 q2
+  multiply_transposed(b.k11, q, r1_.data(), -1.0, 0.0);
+  r1_ += f_.head(n1_);
+  if (n2_ > 0) multiply_transposed(b.k21, q2_.data(), r1_.data(), -1.0, 1.0);
+
+  // Damping force C* v = alpha M v + beta K* v + C_d v.
+  cv_ = alpha_ * m_.cwiseProduct(Eigen::Map<const Vector>(v, n1_));
+  if (beta_ != 0) {
+    multiply_transposed(b.k11, v, kv_.data());
+    if (n2_ > 0) multiply_transposed(b.k21, v2_.data(), kv_.data(), 1.0, 1.0);
+    cv_ += beta_ * kv_;
+  }
+  if (has_dashpots_) multiply_transposed(c_d_, v, cv_.data(), 1.0, 1.0);
+
+  for (int i = 0; i < n1_; ++i) {
+    ydot[i] = v[i];
+    ydot[n1_ + i] = (r1_(i) - cv_(i)) / m_(i);
+  }
+  // Powers: of gravity and loads, of the nodes on the pads, of damping.
+  const Eigen::Map<const Vector> vm(v, n1_);
+  double p_ext = f_const_.head(n1_).dot(vm);
+  if (n2_ > 0 && need_v2_) p_ext += f_const_.tail(n2_).dot(v2_);
+  ydot[external_work_index()] = p_ext;
+  ydot[damping_index()] = vm.dot(cv_);
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
+    const double w = eq < n1_ ? q[eq] : q2_(eq - n1_);
+    ydot[pad_energy_index(static_cast<int>(p))] = -pads_[p].force(pads_[p].compression(w)) * vn;
+  }
+}
+
+void DropProblem::roots(double /*t*/, const double* y, double* g) {
+  const double* q = y;
+  const double* v = y + n1_;
+  bool solved = false;
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    double w, vn;
+    if (eq < n1_) {
+      w = q[eq];
+      vn = v[eq];
+    } else {
+      if (!solved) {
+        total_force(q, f_);
+        massless(q, v, f_, true);
+        solved = true;
+      }
+      w = q2_(eq - n1_);
+      vn = v2_(eq - n1_);
+    }
+    pads_[p].roots(w, vn, g + p * CushionPad::kRootsPerPad);
+  }
+}
+
+Vector DropProblem::start(std::vector<PadEvent>& events) {
+  const Model& model = system_->model();
+  const DofMap& dofs = system_->dofs();
+  Vector y = Vector::Zero(size());
+  for (int i = 0; i < n1_; ++i)
+    if (dofs.dof(i).dof == Dof::w) y(n1_ + i) = model.drop.velocity;
+  initial_kinetic_ = kinetic_energy(y.data());
+  // Pads in contact at impact. Massless nodes are still at 0 and move with the drop velocity
+  // (a rigid translation), so their state is decided like a massed node's.
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double v = dofs.dof(eq).dof == Dof::w ? model.drop.velocity : 0.0;
+    if (auto change = pads_[p].start(0.0, v)) events.push_back({0.0, pads_[p].node_id(), change->first, change->second});
+  }
+  // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0.
+  if (n2_ > 0) {
+    total_force(y.data(), f_);
+    massless(y.data(), y.data() + n1_, f_, false);
+    y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
+    for (std::size_t p = 0; p < pads_.size(); ++p)
+      if (pad_eq_[p] >= n1_)
+        y(pad_energy_index(static_cast<int>(p))) -= 0.5 * pad_force(static_cast<int>(p), q2_(pad_eq_[p] - n1_)) * q2_(pad_eq_[p] - n1_);
+  }
+  return y;
+}
+
+std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* roots_found) {
+  std::vector<PadEvent> events;
+  const double* q = y;
+  const double* v = y + n1_;
+  // Massless state before the changes.
+  Vector q2_before, f2_before;
+  if (n2_ > 0) {
+    total_force(q, f_);
+    massless(q, v, f_, true);
+    q2_before = q2_;
+    f2_before = f_.tail(n2_);
+  }
+  std::vector<double> force_before(pads_.size());
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
+    force_before[p] = pad_force(static_cast<int>(p), w);
+  }
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
+    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
+    for (int s = 0; s < CushionPad::kRootsPerPad; ++s) {
+      if (roots_found[p * CushionPad::kRootsPerPad + s] <= 0) continue;  // only rising crossings
+      if (auto change = pads_[p].on_root(s, w, vn)) events.push_back({t, pads_[p].node_id(), change->first, change->second});
+    }
+  }
+  // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
+  if (n2_ > 0 && !events.empty()) {
+    total_force(q, f_);
+    massless(q, v, f_, false);
+    const Vector dq2 = q2_ - q2_before;
+    y[external_work_index()] += f_const_.tail(n2_).dot(dq2);
+    for (std::size_t p = 0; p < pads_.size(); ++p) {
+      const int eq = pad_eq_[p];
+      if (eq < n1_) continue;
+      const double after = pad_force(static_cast<int>(p), q2_(eq - n1_));
+      y[pad_energy_index(static_cast<int>(p))] -= 0.5 * (force_before[p] + after) * dq2(eq - n1_);
+    }
+  }
+  return events;
+}
+
+Kinematics DropProblem::kinematics(const double* y, const double* ydot) {
+  const int n = system_->dofs().n_active();
+  Kinematics k{Vector(n), Vector(n), Vector(n)};
+  k.u.head(n1_) = Eigen::Map<const Vector>(y, n1_);
+  k.v.head(n1_) = Eigen::Map<const Vector>(y + n1_, n1_);
+  k.a.head(n1_) = Eigen::Map<const Vector>(ydot + n1_, n1_);
+  if (n2_ > 0) {
+    total_force(y, f_);
+    Eigen::MatrixXd x(n2_, 3);
+    const PartitionedMatrix& b = cs_->blocks();
+    multiply_transposed(b.k12, y, x.col(0).data(), -1.0, 0.0);
+    x.col(0) += f_.tail(n2_);
+    multiply_transposed(b.k12, y + n1_, x.col(1).data(), -1.0, 0.0);
+    multiply_transposed(b.k12, ydot + n1_, x.col(2).data(), -1.0, 0.0);
+    const_cast<SparseCholesky&>(cs_->k22_factor()).solve(x.data(), x.data(), 3);
+    k.u.tail(n2_) = x.col(0);
+    k.v.tail(n2_) = x.col(1);
+    k.a.tail(n2_) = x.col(2);
+  }
+  return k;
+}
+
+double DropProblem::kinetic_energy(const double* y) const {
+  const Eigen::Map<const Vector> v(y + n1_, n1_);
+  return 0.5 * v.dot(m_.cwiseProduct(v));
+}
+
+double DropProblem::strain_energy(const Vector& u) const {
+  const SparseMatrix& k = system_->stiffness_lower();
+  // uᵀ K u from the lower triangle: 2 * sum of off-diagonal products + diagonal ones.
+  double s = 0;
+  for (int j = 0; j < k.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(k, j); it; ++it)
+      s += (it.row() == j ? 1.0 : 2.0) * it.value() * u(it.row()) * u(j);
+  return 0.5 * s;
+}
+
+bool DropProblem::newton_setup(double gamma) {
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  SparseMatrix m = a * system_->mass_lower() + gamma * system_->damping_lower() + c * system_->stiffness_lower();
+  m.makeCompressed();
+  if (!newton_analyzed_) {
+    newton_factor_.analyze(m);
+    newton_analyzed_ = true;
+  }
+  gamma_ = gamma;
+  return newton_factor_.factorize(m).ok();
+}
+
+void DropProblem::newton_solve(const double* b, double* x) {
+  const PartitionedMatrix& blk = cs_->blocks();
+  const double* bq = b;
+  const double* bv = b + n1_;
+  // r1 = M b_v - gamma K11 b_q;  r2 = -gamma K21 b_q
+  multiply_transposed(blk.k11, bq, newton_rhs_.data(), -gamma_, 0.0);
+  for (int i = 0; i < n1_; ++i) newton_rhs_(i) += m_(i) * bv[i];
+  if (n2_ > 0) multiply_transposed(blk.k12, bq, newton_rhs_.data() + n1_, -gamma_, 0.0);
+  newton_factor_.solve(newton_rhs_.data(), newton_rhs_.data());
+  for (int i = 0; i < n1_; ++i) {
+    x[n1_ + i] = newton_rhs_(i);
+    x[i] = bq[i] + gamma_ * newton_rhs_(i);
+  }
+  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,67 @@
+// simulate(): the drop run. Integrates a DropProblem from impact to t_end, writes history rows
+// at exact multiples of the output interval (dense output inside the step that contains them),
+// restarts the integrator at every pad event, and tracks the peaks of the continuous solution
+// (every step end, its midpoint, every output row and every event instant).
+//
+// A solver failure does not throw: the result says `complete = false`, with the time reached and
+// the reason, and the history stays as far as it got.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/drop_problem.hpp"
+#include "core/sundials/time_integrator.hpp"
+
+namespace dropgrid {
+
+struct NodePeaks {
+  int node_id = 0;
+  double peak_accel_g = 0, min_accel_g = 0, min_w = 0, max_w = 0;
+};
+
+struct PadSummary {
+  int node_id = 0;
+  double max_crush = 0;
+  std::optional<double> stop_time;
+  bool bottomed = false;
+  double energy = 0;  // work the node did on the pad
+};
+
+struct MemberPeaks {
+  int a_id = 0, b_id = 0;
+  double max_moment = 0, max_torque = 0;
+};
+
+struct EnergySummary {
+  double initial = 0, kinetic = 0, strain = 0, external_work = 0, cushion = 0, damping = 0, balance_error = 0;
+};
+
+struct DropResult {
+  bool complete = true;
+  std::string failure;  // reason when not complete
+  double t_reached = 0;
+  IntegratorStats stats;
+  std::size_t events_count = 0;
+  double wall_time_s = 0;
+  std::vector<NodePeaks> nodes;     // output nodes
+  std::vector<PadSummary> pads;     // model order
+  std::vector<MemberPeaks> members;  // model order
+  EnergySummary energy;
+};
+
+/// Receives the run as it goes (history rows and events), e.g. to stream them to files.
+struct DropObserver {
+  std::function<void(double t, const std::vector<double>& row)> row;  // values in history_columns order
+  std::function<void(const PadEvent&)> event;
+};
+
+/// Column names of a history row after `t`: w_, v_, a_ per output node, then per pad
+/// cushion_force_ and cushion_crush_.
+std::vector<std::string> history_columns(const Model& model);
+
+DropResult simulate(DropProblem& problem, const DropObserver& observer);
+
+}  // namespace dropgrid

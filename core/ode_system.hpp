@@ -1,0 +1,24 @@
+// OdeSystem: the contract between a first-order problem y' = f(t, y) and a time integrator.
+//
+// All callbacks may throw; integrator adapters catch, return SUNDIALS's failure code and rethrow
+// after the integrator returns. Newton support (for implicit methods) solves
+// (I - gamma J) x = b with the problem's own factorization: newton_setup() is called when the
+// integrator wants a new matrix, newton_solve() for each Newton iteration.
+#pragma once
+
+namespace dropgrid {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual void rhs(double t, const double* y, double* ydot) = 0;
+  virtual int root_count() const = 0;
+  /// Root functions; a state change happens where one rises through zero.
+  virtual void roots(double t, const double* y, double* g) = 0;
+  /// Returns false when the matrix could not be factored (the integrator retries smaller).
+  virtual bool newton_setup(double gamma) = 0;
+  virtual void newton_solve(const double* b, double* x) = 0;
+};
+
+}  // namespace dropgrid
