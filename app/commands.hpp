@@ -18,3 +18,16 @@ struct ModesArgs {
 int run_modes(const ModesArgs& args);
 
 }  // namespace dropgrid::app
+
+namespace dropgrid::app {
+
+struct RunArgs {
+  std::string model;
+  std::string out;
+  std::string ordering = "amd";
+  bool quiet = false;
+};
+
+int run_drop(const RunArgs& args);
+
+}  // namespace dropgrid::app

@@ -28,6 +28,14 @@ int main(int argc, char** argv) {
   modes_cmd->add_option("--shift-hz", modes.shift_hz, "Lanczos shift as a frequency in Hz (sigma = -(2 pi f)^2)")
       ->check(CLI::PositiveNumber);
 
+  app::RunArgs run;
+  CLI::App* run_cmd = cli.add_subcommand("run", "simulate the drop: history.csv, events.csv and summary.json in --out");
+  run_cmd->add_option("model", run.model, "model file (YAML or JSON)")->required();
+  run_cmd->add_option("--out", run.out, "folder for the result files")->required();
+  run_cmd->add_option("--ordering", run.ordering, "fill-reducing ordering of CHOLMOD: amd (default), metis, nesdis or auto")
+      ->check(CLI::IsMember({"auto", "amd", "metis", "nesdis"}));
+  run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing but errors");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +44,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*modes_cmd) return app::run_modes(modes);
+    if (*run_cmd) return app::run_drop(run);
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
     return 1;

@@ -54,8 +54,8 @@ CushionPad::CushionPad(const Model& model, int index) {
 double CushionPad::crush(double w) const {
   switch (state_) {
     case PadState::free: return 0.0;
-    case PadState::off: return frozen_crush_;
-    default: return compression(w);
+    case PadState::off: return frozen_crush_ + 0.0;  // + 0.0: never print -0
+    default: return compression(w) + 0.0;
   }
 }
 

@@ -182,8 +182,9 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
       while (next_row <= last_row && row_time(next_row) <= t + eps_t) {
         const double tr = row_time(next_row);
         if (r == StepResult::root && tr >= t - eps_t) break;  // shown after the event
-        integ.dense(tr, 0, ys);
-        integ.dense(tr, 1, yds);
+        const double te = std::clamp(tr, t_prev, t);  // a fixed step's end may miss tr by rounding
+        integ.dense(te, 0, ys);
+        integ.dense(te, 1, yds);
         emit(tr, ys.data(), yds.data());
         ++next_row;
       }

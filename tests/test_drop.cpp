@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "core/drop_simulation.hpp"
+#include "io/model_reader.hpp"
+
+#include <memory>
 
 namespace dropgrid {
 namespace {
@@ -84,6 +87,74 @@ TEST_P(EveryIntegrator, SingleMassOnConstantForcePad) {
 INSTANTIATE_TEST_SUITE_P(Integrators, EveryIntegrator,
                          ::testing::Values(Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4),
                          [](const auto& info_) { return std::string(integrator_name(info_.param)); });
+
+}  // namespace
+}  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+DropResult run_m37(const char* file, Integrator integrator) {
+  static std::vector<std::unique_ptr<LoadedModel>> keep;  // the system refers to its model
+  keep.push_back(std::make_unique<LoadedModel>(read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/" + file)));
+  Model& m = keep.back()->model;
+  m.analysis.integrator = integrator;
+  m.analysis.h = 2e-6;  // rk4: well inside the stability limit of the stiffest mode (M5, ~700 Hz)
+  StructuralSystem s(m);
+  DropProblem p(s);
+  return simulate(p, {});
+}
+
+TEST(M37, AllIntegratorsAgree) {
+  // Independent methods (BDF and Adams with their error control at rtol 1e-8, adaptive
+  // Dormand-Prince, fixed-step RK4 with h = 2 us whose error ~ (h/T)^4 is below 1e-8 for the
+  // 700 Hz mode): stop times to 1e-6 s and peak decelerations to 1e-3 relative, as the issue asks.
+  const DropResult ref = run_m37("m37.yaml", Integrator::bdf);
+  ASSERT_TRUE(ref.complete) << ref.failure;
+  for (Integrator i : {Integrator::adams, Integrator::erk, Integrator::rk4}) {
+    const DropResult r = run_m37("m37.yaml", i);
+    ASSERT_TRUE(r.complete) << integrator_name(i) << ": " << r.failure;
+    for (std::size_t p = 0; p < ref.pads.size(); ++p) {
+      ASSERT_TRUE(r.pads[p].stop_time && ref.pads[p].stop_time);
+      EXPECT_NEAR(*r.pads[p].stop_time, *ref.pads[p].stop_time, 1e-6) << integrator_name(i) << " pad " << ref.pads[p].node_id;
+    }
+    for (std::size_t n = 0; n < ref.nodes.size(); ++n)
+      EXPECT_NEAR(r.nodes[n].peak_accel_g, ref.nodes[n].peak_accel_g, 1e-3 * std::abs(ref.nodes[n].peak_accel_g))
+          << integrator_name(i) << " node " << ref.nodes[n].node_id;
+    EXPECT_LT(r.energy.balance_error, 1e-6) << integrator_name(i);
+  }
+}
+
+TEST(M37, StopsLikeARigidBodyOfItsWeight) {
+  // The pads carry 12 x each free body's weight (report section 3): a rigid body would stop at
+  // a = (sum F / W - 1) g after v0 / a. The flexible model's pads stop within 1.5 % of that.
+  const DropResult r = run_m37("m37.yaml", Integrator::bdf);
+  const double g = 386.04, v0 = std::sqrt(2 * g * 18.0), a = (854.0 / 71.2 - 1) * g;
+  for (const PadSummary& p : r.pads) {
+    ASSERT_TRUE(p.stop_time);
+    EXPECT_NEAR(*p.stop_time, v0 / a, 0.015 * v0 / a) << "pad " << p.node_id;
+    EXPECT_NEAR(p.max_crush, v0 * v0 / (2 * a), 0.015 * v0 * v0 / (2 * a)) << "pad " << p.node_id;
+  }
+}
+
+TEST(M37, UncushionedM7DoesNotSignificantlyAffectTheMainMasses) {
+  // Report, section 7: "the addition of the small mass M7 does not significantly affect the
+  // displacements and accelerations of the other masses". Measured: the peak decelerations of
+  // M1 and M2 change by under 2 % (M7 is 3 % of the weight); the pad crush grows by the 3.5 %
+  // that the lower mean deceleration (10.6 g instead of 11 g) explains.
+  const DropResult a = run_m37("m37.yaml", Integrator::bdf);
+  const DropResult b = run_m37("m37_with_m7.yaml", Integrator::bdf);
+  for (int id : {1, 2}) {
+    const auto find = [&](const DropResult& r) {
+      for (const NodePeaks& n : r.nodes)
+        if (n.node_id == id) return n.peak_accel_g;
+      return 0.0;
+    };
+    EXPECT_NEAR(find(b), find(a), 0.02 * find(a)) << "node " << id;
+  }
+  const double mean_a = 854.0 / 71.2 - 1, mean_b = 854.0 / 73.5 - 1;
+  EXPECT_NEAR(b.pads[0].max_crush / a.pads[0].max_crush, mean_a / mean_b, 0.01);
+}
 
 }  // namespace
 }  // namespace dropgrid

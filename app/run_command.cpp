@@ -1,0 +1,70 @@
+#include <cstdio>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "core/drop_simulation.hpp"
+#include "core/error.hpp"
+#include "io/input_error.hpp"
+#include "io/model_reader.hpp"
+#include "io/results_writer.hpp"
+
+namespace dropgrid::app {
+namespace {
+
+void print_summary(const Model& model, const StructuralSystem& system, const DropResult& r, const std::string& out) {
+  std::printf("%s: %d active DOFs (%d massed, %d condensed), integrator %s\n",
+              model.name.empty() ? "model" : model.name.c_str(), system.dofs().n_active(), system.n_massed(),
+              system.n_massless(), integrator_name(model.analysis.integrator));
+  std::printf("%8s %12s %12s %12s\n", "node", "peak g", "min g", "min w");
+  for (const NodePeaks& n : r.nodes) std::printf("%8d %12.4g %12.4g %12.4g\n", n.node_id, n.peak_accel_g, n.min_accel_g, n.min_w);
+  if (!r.pads.empty()) {
+    std::printf("%8s %12s %12s %9s\n", "pad", "max crush", "stop time", "bottomed");
+    for (const PadSummary& p : r.pads) {
+      char stop[32] = "-";
+      if (p.stop_time) std::snprintf(stop, sizeof stop, "%.6g", *p.stop_time);
+      std::printf("%8d %12.4g %12s %9s\n", p.node_id, p.max_crush, stop, p.bottomed ? "yes" : "no");
+    }
+  }
+  std::printf("energy balance error %.3g; %ld steps, %ld rhs evaluations, %zu events, %.3g s\n", r.energy.balance_error,
+              r.stats.steps, r.stats.rhs_evals, r.events_count, r.wall_time_s);
+  std::printf("wrote %s/history.csv, events.csv, summary.json\n", out.c_str());
+}
+
+}  // namespace
+
+int run_drop(const RunArgs& args) {
+  LoadedModel loaded = read_model_file(args.model);
+  const Model& model = loaded.model;
+  if (!model.analysis.given) throw InputError(loaded.sources.format("analysis", "a run needs analysis with t_end and output_interval"));
+
+  std::optional<StructuralSystem> system;
+  std::optional<DropProblem> problem;
+  try {
+    system.emplace(model, SystemOptions{parse_ordering(args.ordering)});
+    problem.emplace(*system);
+  } catch (const ModelError& e) {
+    throw InputError(loaded.sources.format(e));
+  } catch (const MechanismError& e) {
+    throw InputError(args.model + ": " + e.what());
+  }
+
+  make_output_dir(args.out);
+  HistoryWriter history(args.out, history_columns(model));
+  std::vector<PadEvent> events;
+  DropObserver observer;
+  observer.row = [&](double t, const std::vector<double>& row) { history.row(t, row); };
+  observer.event = [&](const PadEvent& e) { events.push_back(e); };
+  const DropResult result = simulate(*problem, observer);
+  history.finish();
+  write_events_csv(args.out, events);
+  write_summary_json(args.out, *system, result);
+  if (!args.quiet) print_summary(model, *system, result, args.out);
+  if (!result.complete) {
+    std::fprintf(stderr, "dropgrid: solver failure %s (results up to there are written, summary marked incomplete)\n",
+                 result.failure.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace dropgrid::app

@@ -1,0 +1,109 @@
+#include "io/results_writer.hpp"
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+
+namespace dropgrid {
+
+namespace fs = std::filesystem;
+
+void make_output_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
+}
+
+HistoryWriter::HistoryWriter(const std::string& dir, const std::vector<std::string>& columns) {
+  final_ = (fs::path(dir) / "history.csv").string();
+  temp_ = (fs::path(dir) / ".history.csv.partial").string();
+  temp_.append(std::to_string(::getpid()));
+  file_ = std::fopen(temp_.c_str(), "w");
+  if (!file_) throw InputError(final_ + ": cannot write");
+  std::fputs("t", file_);
+  for (const std::string& c : columns) {
+    std::fputc(',', file_);
+    std::fputs(c.c_str(), file_);
+  }
+  std::fputc('\n', file_);
+}
+
+HistoryWriter::~HistoryWriter() {
+  if (file_) {
+    std::fclose(file_);
+    std::remove(temp_.c_str());  // never finished: leave nothing that looks complete
+  }
+}
+
+void HistoryWriter::row(double t, const std::vector<double>& values) {
+  std::fprintf(file_, "%.10g", t);
+  for (double v : values) std::fprintf(file_, ",%.10g", v);
+  std::fputc('\n', file_);
+}
+
+void HistoryWriter::finish() {
+  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!ok) {
+    std::remove(temp_.c_str());
+    throw InputError(final_ + ": cannot write (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(temp_, final_, ec);
+  if (ec) throw InputError(final_ + ": cannot write: " + ec.message());
+}
+
+void write_events_csv(const std::string& dir, const std::vector<PadEvent>& events) {
+  std::string text = "t,node,from,to\n";
+  char line[128];
+  for (const PadEvent& e : events) {
+    std::snprintf(line, sizeof line, "%.12g,%d,%s,%s\n", e.t, e.node_id, pad_state_name(e.from), pad_state_name(e.to));
+    text += line;
+  }
+  write_file_atomically((fs::path(dir) / "events.csv").string(), text);
+}
+
+std::string summary_json(const StructuralSystem& system, const DropResult& r) {
+  using json = nlohmann::ordered_json;
+  const Model& m = system.model();
+  json s;
+  s["name"] = m.name;
+  s["units"] = unit_system_name(m.units);
+  s["integrator"] = integrator_name(m.analysis.integrator);
+  s["complete"] = r.complete;
+  if (!r.complete) s["failure"] = r.failure;
+  s["t_end"] = r.t_reached;
+  s["dofs"] = {{"active", system.dofs().n_active()}, {"mass", system.n_massed()}, {"condensed", system.n_massless()}};
+  s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count},
+                {"newton_setups", r.stats.newton_setups}, {"wall_time_s", r.wall_time_s}};
+  json nodes = json::object();
+  for (const NodePeaks& n : r.nodes)
+    nodes[std::to_string(n.node_id)] = {{"peak_accel_g", n.peak_accel_g}, {"min_accel_g", n.min_accel_g},
+                                        {"min_w", n.min_w}, {"max_w", n.max_w}};
+  s["nodes"] = nodes;
+  json pads = json::array();
+  for (const PadSummary& p : r.pads)
+    pads.push_back({{"node", p.node_id}, {"max_crush", p.max_crush},
+                    {"stop_time", p.stop_time ? json(*p.stop_time) : json(nullptr)},
+                    {"bottomed", p.bottomed}, {"energy", p.energy}});
+  s["cushions"] = pads;
+  json members = json::array();
+  for (const MemberPeaks& mp : r.members)
+    members.push_back({{"nodes", {mp.a_id, mp.b_id}}, {"max_moment", mp.max_moment}, {"max_torque", mp.max_torque}});
+  s["members"] = members;
+  const EnergySummary& e = r.energy;
+  s["energy"] = {{"initial", e.initial}, {"kinetic", e.kinetic}, {"strain", e.strain}, {"external_work", e.external_work},
+                 {"cushion", e.cushion}, {"damping", e.damping}, {"balance_error", e.balance_error}};
+  return s.dump(1) + "\n";
+}
+
+void write_summary_json(const std::string& dir, const StructuralSystem& system, const DropResult& result) {
+  write_file_atomically((fs::path(dir) / "summary.json").string(), summary_json(system, result));
+}
+
+}  // namespace dropgrid
