@@ -158,3 +158,79 @@ TEST(M37, UncushionedM7DoesNotSignificantlyAffectTheMainMasses) {
 
 }  // namespace
 }  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+// Masses of 20, 10 and 30 lb at 0, 12 and 24 in on one beam, with pads of the given forces under
+// each (0 = no pad).
+Model three_mass_beam(double F1, double F2, double F3, double EI) {
+  Model m;
+  m.units = UnitSystem::ips;
+  m.gravity = 386.088;
+  m.sections.push_back({"s", EI, 0});
+  m.nodes = {{1, 0, 0}, {2, 12, 0}, {3, 24, 0}};
+  m.index_nodes();
+  m.members = {{0, 1, 0}, {1, 2, 0}};
+  const double weights[3] = {20, 10, 30}, forces[3] = {F1, F2, F3};
+  for (int i = 0; i < 3; ++i) {
+    m.masses.push_back({i, weights[i] / m.gravity, 0, 0, true});
+    if (forces[i] > 0) {
+      Cushion c;
+      c.node = i;
+      c.force = forces[i];
+      m.cushions.push_back(c);
+    }
+  }
+  m.drop = {true, 18.0, -std::sqrt(2 * m.gravity * 18.0)};
+  m.analysis.given = true;
+  m.analysis.t_end = 0.03;
+  m.analysis.output_interval = 1e-3;
+  m.output_nodes = {0, 1, 2};
+  return m;
+}
+
+TEST(Drop, StiffBeamWithForcesInProportionToWeightDeceleratesUniformly) {
+  // Pads at 12 x the weight they carry give every mass the same deceleration, 11 g, so the
+  // beam carries no load and does not bend (report, section 3a). With EI = 1e9 the beam's
+  // first frequency is ~20 kHz, far above anything the impact excites; the residual is rounding.
+  const Model m = three_mass_beam(12 * 20, 12 * 10, 12 * 30, 1e9);
+  StructuralSystem s(m);
+  DropProblem p(s);
+  const DropResult r = simulate(p, {});
+  ASSERT_TRUE(r.complete) << r.failure;
+  for (const NodePeaks& n : r.nodes) EXPECT_NEAR(n.peak_accel_g, 11.0, 1e-6) << "node " << n.node_id;
+  // Bending moment, against the 12 x 10 lbf x 12 in the middle pad's force would make.
+  for (const MemberPeaks& mp : r.members) EXPECT_LT(mp.max_moment, 1e-6 * 120 * 12);
+  // The counter-check: the same total force on the end pads only makes the beam carry the
+  // middle mass, with a moment of the order of 11 g x 10 lb x 12 in / 2.
+  const Model ends_only = three_mass_beam(12 * 25, 0, 12 * 35, 1e9);
+  StructuralSystem s2(ends_only);
+  DropProblem p2(s2);
+  const DropResult r2 = simulate(p2, {});
+  EXPECT_GT(r2.members[0].max_moment, 0.3 * 11 * 10 * 12 / 2);
+}
+
+TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
+  // M37 with Rayleigh damping (2 % at 20 and 400 Hz) and a dashpot between M1 and its wheel:
+  // the damping work is a substantial part of the energy, and the balance still closes to the
+  // integration tolerance. Without damping the balance closes to 1e-6 as well (M37 tests).
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  Model& m = l.model;
+  const double w1 = 2 * M_PI * 20, w2 = 2 * M_PI * 400, zeta = 0.02;
+  m.damping.alpha = 2 * zeta * w1 * w2 / (w1 + w2);
+  m.damping.beta = 2 * zeta / (w1 + w2);
+  m.dampers.push_back({m.node_index(1), m.node_index(13), 2.0});
+  StructuralSystem s(m);
+  DropProblem p(s);
+  const DropResult r = simulate(p, {});
+  ASSERT_TRUE(r.complete) << r.failure;
+  const EnergySummary& e = r.energy;
+  EXPECT_GT(e.damping, 1e-3 * e.initial);
+  EXPECT_LT(e.balance_error, 1e-6);
+  const double without_damping = std::abs(e.initial + e.external_work - e.kinetic - e.strain - e.cushion) / e.initial;
+  EXPECT_GT(without_damping, 100 * e.balance_error);
+}
+
+}  // namespace
+}  // namespace dropgrid
