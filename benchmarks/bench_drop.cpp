@@ -1,0 +1,64 @@
+// Drop-run benchmarks (issue 3): the M37 model for each integrator (target: under 2 ms wall on
+// one core for bdf and erk, 60 ms of impact), and a 100 x 40 grid (12,000 DOFs) with a pad at
+// every fourth node, 20 ms of impact with bdf (target: under 10 s). Results are discarded;
+// counters report steps and events.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/drop_simulation.hpp"
+#include "core/grid_generator.hpp"
+#include "core/huge_pages.hpp"
+#include "io/model_reader.hpp"
+
+namespace dropgrid {
+namespace {
+
+void run_model(benchmark::State& state, Model& m) {
+  StructuralSystem s(m);
+  DropResult r;
+  for (auto _ : state) {
+    DropProblem p(s);
+    r = simulate(p, {});
+    if (!r.complete) state.SkipWithError(r.failure.c_str());
+  }
+  state.counters["steps"] = static_cast<double>(r.stats.steps);
+  state.counters["rhs"] = static_cast<double>(r.stats.rhs_evals);
+  state.counters["events"] = static_cast<double>(r.events_count);
+  state.counters["dofs"] = s.dofs().n_active();
+}
+
+void BM_M37(benchmark::State& state, Integrator integrator) {
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  l.model.analysis.integrator = integrator;
+  l.model.analysis.t_end = 0.06;
+  l.model.analysis.h = 2e-6;
+  run_model(state, l.model);
+}
+BENCHMARK_CAPTURE(BM_M37, bdf, Integrator::bdf)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_M37, adams, Integrator::adams)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_M37, erk, Integrator::erk)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_M37, rk4, Integrator::rk4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_GridDrop(benchmark::State& state) {
+  Model m = make_grid_model({.nx = 100, .ny = 40, .pad_every = 4});
+  m.analysis.given = true;
+  m.analysis.t_end = 0.02;
+  m.analysis.output_interval = 1e-3;
+  m.analysis.integrator = Integrator::bdf;
+  m.output_nodes = {0};
+  run_model(state, m);
+}
+BENCHMARK(BM_GridDrop)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace dropgrid
+
+int main(int argc, char** argv) {
+  dropgrid::enable_huge_pages(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
