@@ -36,6 +36,10 @@ DropProblem::DropProblem(StructuralSystem& system)
     if (pad_eq_[p] >= n1_) {
       massless_pads = true;
       const Cushion& c = model.cushions[p];
+      if (pads_[p].law() == CushionLaw::elastic_plastic)
+        throw ModelError("cushions[" + std::to_string(p) + "].node",
+                         "law elastic_plastic on a massless node (node " + std::to_string(pads_[p].node_id()) +
+                             ") is not supported yet; give the node mass or use law report");
       if (c.material >= 0 && !model.cushion_materials[static_cast<std::size_t>(c.material)].curve.empty())
         throw ModelError("cushions[" + std::to_string(p) + "].material",
                          "a crush curve on a massless node (node " + std::to_string(pads_[p].node_id()) +
@@ -54,6 +58,7 @@ DropProblem::DropProblem(StructuralSystem& system)
   cv_.resize(n1_);
   x2_.resize(n2_, 2);
   newton_rhs_.resize(dofs.n_active());
+  pad_delta_.assign(pads_.size(), 0.0);
 }
 
 void DropProblem::total_force(const double* q, Vector& f) const {
@@ -113,7 +118,8 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
     const int eq = pad_eq_[p];
     const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
     const double w = eq < n1_ ? q[eq] : q2_(eq - n1_);
-    ydot[pad_energy_index(static_cast<int>(p))] = -pads_[p].force(pads_[p].compression(w)) * vn;
+    pad_delta_[p] = pads_[p].compression(w);
+    ydot[pad_energy_index(static_cast<int>(p))] = -pads_[p].force(pad_delta_[p]) * vn;
   }
 }
 
@@ -190,7 +196,7 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* 
     const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
     for (int s = 0; s < CushionPad::kRootsPerPad; ++s) {
       if (roots_found[p * CushionPad::kRootsPerPad + s] <= 0) continue;  // only rising crossings
-      if (auto change = pads_[p].on_root(s, w, vn)) events.push_back({t, pads_[p].node_id(), change->first, change->second});
+      if (auto change = pads_[p].on_root(s, t, w, vn)) events.push_back({t, pads_[p].node_id(), change->first, change->second});
     }
   }
   // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
@@ -251,6 +257,13 @@ bool DropProblem::newton_setup(double gamma) {
   const double c = gamma * beta_ + gamma * gamma;
   SparseMatrix m = a * system_->mass_lower() + gamma * system_->damping_lower() + c * system_->stiffness_lower();
   m.makeCompressed();
+  // Pads stiffen the massed DOF they sit on by their tangent dF/d(delta) (delta = -w).
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    if (eq >= n1_) continue;
+    const double kt = pads_[p].tangent(pad_delta_[p]);
+    if (kt != 0) m.coeffRef(eq, eq) += gamma * gamma * kt;
+  }
   if (!newton_analyzed_) {
     newton_factor_.analyze(m);
     newton_analyzed_ = true;

@@ -79,6 +79,7 @@ class DropProblem final : public OdeSystem {
   double strain_energy(const Vector& u) const;
   double initial_kinetic_energy() const { return initial_kinetic_; }
   StructuralSystem& system() { return *system_; }
+  const StructuralSystem& system() const { return *system_; }
 
  private:
   // f = constant forces + pad forces, in DofMap numbering, for massed displacements q (pads on
@@ -110,6 +111,7 @@ class DropProblem final : public OdeSystem {
   bool newton_analyzed_ = false;
   double gamma_ = 0;
   Vector newton_rhs_;
+  std::vector<double> pad_delta_;  // compressions at the last right-hand side (Newton tangents)
 };
 
 }  // namespace dropgrid

@@ -80,9 +80,6 @@ class Tracker {
 
   void on_event(const PadEvent& e, int pad) {
     if (e.to == PadState::bottomed) pads_[static_cast<std::size_t>(pad)].bottomed = true;
-    if ((e.from == PadState::crushing || e.from == PadState::bottomed) && e.to == PadState::off &&
-        !pads_[static_cast<std::size_t>(pad)].stop_time)
-      pads_[static_cast<std::size_t>(pad)].stop_time = e.t;
   }
 
   std::vector<NodePeaks> nodes_;
@@ -236,6 +233,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   const double imbalance = en.initial + en.external_work - en.kinetic - en.strain - en.cushion - en.damping;
   en.balance_error = divisor > 0 ? std::abs(imbalance) / divisor : std::abs(imbalance);
 
+  for (std::size_t i = 0; i < track.pads_.size(); ++i) track.pads_[i].stop_time = problem.pads()[i].stop_time();
   result.nodes = track.nodes_;
   result.pads = track.pads_;
   result.members = track.members_;

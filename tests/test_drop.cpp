@@ -234,3 +234,75 @@ TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
 
 }  // namespace
 }  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+TEST(ElasticPlastic, SingleMassPiecewiseClosedForm) {
+  // A 20 lb mass on a pad with k = E A / T = 1500 x 4 / 3 = 2000 lb/in and plateau F = 65 x 4 =
+  // 260 lb, dropped at v0 from 18 in. With delta the compression and w = -delta:
+  //  1 elastic:  m delta'' = m g - k delta, delta(0) = 0, delta'(0) = v0, until k delta = F;
+  //  2 crushing: delta'' = -(F/m - g) until delta' = 0 (stop);
+  //  3 unloaded: ke = k, c = delta_s - F/k; oscillation about c + m g / k, amplitude F/k - m g/k;
+  //  4 free:     separation at delta = c, flight under gravity;
+  //  5 unloaded: recontact when delta comes back to c;
+  //  6 free: the elastic line is conservative, so the mass bounces with the same amplitude: phase 3
+  //    ran from the lowest point (phase angle 0) to separation (angle w tau); this contact spans
+  //    the angles -w tau .. w tau, so it lasts 2 tau.
+  // Each phase is solved by hand below; the run must produce exactly these five events, at
+  // these times. Tolerance: the integration runs at rtol 1e-10, so 1e-8 s on times of ~0.1 s.
+  const char* text = R"(units: ips
+nodes: {1: [0, 0]}
+masses: [{node: 1, weight: 20}]
+cushion_materials:
+  foam: {stress: 65, modulus: 1500, densification_strain: 0.9}
+cushions: [{node: 1, material: foam, area: 4, thickness: 3}]
+drop: {height: 18}
+analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
+)";
+  const LoadedModel l = read_model_text(text, "ep.yaml");
+  const double g = 386.088, m = 20 / g, k = 2000, F = 260, v0 = std::sqrt(2 * g * 18);
+  const double om = std::sqrt(k / m), dst = m * g / k;
+  // 1: delta(t) = dst (1 - cos wt) + v0/w sin wt = F / k. Solve by bisection on the rising part.
+  auto d1 = [&](double t) { return dst * (1 - std::cos(om * t)) + v0 / om * std::sin(om * t); };
+  double lo = 0, hi = 0.5 * M_PI / om;
+  for (int i = 0; i < 200; ++i) ((d1(0.5 * (lo + hi)) < F / k) ? lo : hi) = 0.5 * (lo + hi);
+  const double t_y = 0.5 * (lo + hi);
+  const double v_y = dst * om * std::sin(om * t_y) + v0 * std::cos(om * t_y);
+  // 2
+  const double a = F / m - g, t_s = t_y + v_y / a, d_s = F / k + v_y * v_y / (2 * a);
+  // 3
+  const double c = d_s - F / k, amp = F / k - dst;
+  const double tau = std::acos(-dst / amp) / om, t_sep = t_s + tau;
+  const double u = -amp * om * std::sin(om * tau);  // delta' at separation (< 0: moving up)
+  // 4
+  const double t_rc = t_sep - 2 * u / g;
+  const double t_sep2 = t_rc + 2 * tau;
+
+  StructuralSystem s(l.model);
+  DropProblem p(s);
+  std::vector<PadEvent> events;
+  DropObserver obs;
+  obs.event = [&](const PadEvent& e) { events.push_back(e); };
+  const DropResult r = simulate(p, obs);
+  ASSERT_TRUE(r.complete) << r.failure;
+  const std::vector<std::pair<PadState, PadState>> expected = {
+      {PadState::free, PadState::elastic},      {PadState::elastic, PadState::crushing},
+      {PadState::crushing, PadState::unloaded}, {PadState::unloaded, PadState::free},
+      {PadState::free, PadState::unloaded},     {PadState::unloaded, PadState::free}};
+  const double times[] = {0.0, t_y, t_s, t_sep, t_rc, t_sep2};
+  ASSERT_EQ(events.size(), expected.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].from, expected[i].first) << "event " << i;
+    EXPECT_EQ(events[i].to, expected[i].second) << "event " << i;
+    EXPECT_NEAR(events[i].t, times[i], 1e-8) << "event " << i << " " << pad_state_name(events[i].to);
+  }
+  ASSERT_TRUE(r.pads[0].stop_time);
+  EXPECT_NEAR(*r.pads[0].stop_time, t_s, 1e-8);
+  EXPECT_NEAR(r.pads[0].max_crush, d_s, 1e-7 * d_s);
+  EXPECT_LT(r.energy.balance_error, 1e-8);
+  EXPECT_NEAR(r.pads[0].max_crush - c, F / k, 1e-7);  // the permanent set c, from the stop
+}
+
+}  // namespace
+}  // namespace dropgrid
