@@ -1,3 +1,6 @@
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <optional>
 
@@ -30,6 +33,33 @@ void print_summary(const Model& model, const StructuralSystem& system, const Dro
   std::printf("wrote %s/history.csv, events.csv, summary.json\n", out.c_str());
 }
 
+// A progress bar on the terminal (stderr), shown once a run has lasted a second.
+class ProgressBar {
+ public:
+  explicit ProgressBar(double t_end) : t_end_(t_end), enabled_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  ~ProgressBar() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+  void update(double t) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    shown_ = true;
+    const double f = std::min(1.0, t / t_end_);
+    const int width = 40, done = static_cast<int>(f * width);
+    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  t = %.4g s", done, "########################################", width - done, "",
+                 100 * f, t);
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double t_end_;
+  bool enabled_, shown_ = false;
+  Clock::time_point start_, last_;
+};
+
 }  // namespace
 
 int run_drop(const RunArgs& args) {
@@ -54,7 +84,13 @@ int run_drop(const RunArgs& args) {
   DropObserver observer;
   observer.row = [&](double t, const std::vector<double>& row) { history.row(t, row); };
   observer.event = [&](const PadEvent& e) { events.push_back(e); };
+  std::optional<ProgressBar> progress;
+  if (!args.quiet) {
+    progress.emplace(model.analysis.t_end);
+    observer.step = [&](double t) { progress->update(t); };
+  }
   const DropResult result = simulate(*problem, observer);
+  progress.reset();
   history.finish();
   write_events_csv(args.out, events);
   write_summary_json(args.out, *system, result);

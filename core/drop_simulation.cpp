@@ -196,6 +196,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
       integ.dense(t, 1, ydot);
       track.sample(y.data(), ydot.data(), nullptr);
 
+      if (observer.step) observer.step(t);
       if (r == StepResult::root) {
         const std::vector<int> found = integ.roots_found();
         const std::vector<PadEvent> changes = problem.handle_roots(t, y.data(), found.data());

@@ -56,6 +56,7 @@ struct DropResult {
 struct DropObserver {
   std::function<void(double t, const std::vector<double>& row)> row;  // values in history_columns order
   std::function<void(const PadEvent&)> event;
+  std::function<void(double t)> step;  // after every integrator step (e.g. a progress bar)
 };
 
 /// Column names of a history row after `t`: w_, v_, a_ per output node, then per pad
