@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
+
+#include <Eigen/Dense>
 
 #include "core/drop_simulation.hpp"
 #include "io/model_reader.hpp"
@@ -360,6 +364,153 @@ TEST(M37, RegressionAgainstStoredValues) {
     EXPECT_NEAR(it->second[col("w_2")], row.w2, 1e-5 * std::abs(row.w2)) << "t = " << row.t;
     EXPECT_NEAR(it->second[col("w_13")], row.w13, 1e-5 * std::abs(row.w13)) << "t = " << row.t;
   }
+}
+
+}  // namespace
+}  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+// Exact solution of a linear two-mass system M x'' + K x = f over one phase (constant K, f):
+// modal superposition in y = M^1/2 x; a zero eigenvalue (rigid mode) moves with constant
+// acceleration.
+struct LinearPhase {
+  Eigen::Matrix2d Q;          // eigenvectors of M^-1/2 K M^-1/2
+  Eigen::Vector2d lambda, h;  // eigenvalues, modal forces
+  Eigen::Vector2d z0, zd0;    // modal initial state
+  Eigen::Vector2d m_sqrt;
+  LinearPhase(const Eigen::Vector2d& m, const Eigen::Matrix2d& K, const Eigen::Vector2d& f, const Eigen::Vector2d& x0,
+              const Eigen::Vector2d& v0) {
+    m_sqrt = m.cwiseSqrt();
+    const Eigen::Matrix2d A = m_sqrt.cwiseInverse().asDiagonal() * K * m_sqrt.cwiseInverse().asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(A);
+    Q = es.eigenvectors();
+    lambda = es.eigenvalues();
+    h = Q.transpose() * f.cwiseQuotient(m_sqrt);
+    z0 = Q.transpose() * x0.cwiseProduct(m_sqrt);
+    zd0 = Q.transpose() * v0.cwiseProduct(m_sqrt);
+  }
+  // Displacements (k = 0) or velocities (k = 1) at time t into the phase.
+  Eigen::Vector2d at(double t, int k) const {
+    Eigen::Vector2d z;
+    for (int i = 0; i < 2; ++i) {
+      if (lambda(i) < 1e-9 * lambda.cwiseAbs().maxCoeff()) {
+        z(i) = k == 0 ? z0(i) + zd0(i) * t + 0.5 * h(i) * t * t : zd0(i) + h(i) * t;
+      } else {
+        const double w = std::sqrt(lambda(i)), zs = h(i) / lambda(i);
+        z(i) = k == 0 ? zs + (z0(i) - zs) * std::cos(w * t) + zd0(i) / w * std::sin(w * t)
+                      : -(z0(i) - zs) * w * std::sin(w * t) + zd0(i) * std::cos(w * t);
+      }
+    }
+    return (Q * z).cwiseQuotient(m_sqrt);
+  }
+};
+
+// First t in (0, t_max] where g(t) rises through zero (scan, then bisection).
+double first_rise(const std::function<double(double)>& g, double t_max, double dt = 1e-6) {
+  double a = 0, ga = g(1e-12);
+  for (double b = dt; b <= t_max; b += dt) {
+    const double gb = g(b);
+    if (ga < 0 && gb >= 0) {
+      for (int i = 0; i < 100; ++i) {
+        const double m = 0.5 * (a + b);
+        (g(m) < 0 ? a : b) = m;
+      }
+      return 0.5 * (a + b);
+    }
+    a = b;
+    ga = gb;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(ElasticPlastic, MassWithSpringMassOnTopPiecewiseExact) {
+  // A 20 lb mass on the pad of the single-mass test (k = 2000 lb/in, plateau 325 lb) with a 5 lb
+  // mass on a 600 lb/in spring on top. Each phase is a linear two-mass system with constant
+  // forces, solved exactly (modal superposition) below; the pad's rules pick the next phase at
+  // the first rising root. The expected history is built by that exact solution, independently
+  // of the integrator, and the run must reproduce the same events at the same times (1e-8 s:
+  // the run's rtol is 1e-10).
+  const double g = 386.088, k = 2000, F = 325, ks = 600;
+  const Eigen::Vector2d m(20 / g, 5 / g);
+  const double v0 = std::sqrt(2 * g * 18);
+  enum Phase { elastic, crushing, unloaded, free_flight };
+  std::vector<std::pair<double, Phase>> expected;  // phase entered at time t
+  Eigen::Vector2d x(0, 0), v(-v0, -v0);
+  double t0 = 0, c = 0, ke = k;
+  Phase ph = elastic;
+  expected.emplace_back(0.0, ph);
+  const double t_end = 0.2;
+  while (expected.size() < 8) {
+    Eigen::Matrix2d K;
+    K << ks, -ks, -ks, ks;
+    Eigen::Vector2d f(-m(0) * g, -m(1) * g);
+    if (ph == elastic || ph == unloaded) {
+      K(0, 0) += ke;
+      f(0) -= ke * c;
+    } else if (ph == crushing) {
+      f(0) += F;
+    }
+    const LinearPhase sol(m, K, f, x, v);
+    auto delta = [&](double t) { return -sol.at(t, 0)(0); };
+    auto rate = [&](double t) { return -sol.at(t, 1)(0); };
+    double t_next = std::numeric_limits<double>::infinity();
+    Phase next = ph;
+    auto consider = [&](double t, Phase p) {
+      if (t < t_next) {
+        t_next = t;
+        next = p;
+      }
+    };
+    if (ph == elastic || ph == unloaded) {
+      consider(first_rise([&](double t) { return ke * (delta(t) - c) - F; }, t_end - t0), crushing);
+      consider(first_rise([&](double t) { return c - delta(t); }, t_end - t0), free_flight);
+    } else if (ph == crushing) {
+      consider(first_rise([&](double t) { return -rate(t); }, t_end - t0), unloaded);
+    } else {
+      consider(first_rise([&](double t) { return delta(t) - c; }, t_end - t0), unloaded);
+    }
+    if (!std::isfinite(t_next)) break;
+    x = sol.at(t_next, 0);
+    v = sol.at(t_next, 1);
+    if (ph == crushing && next == unloaded) c = -x(0) - F / ke;  // ke = max(k, plateau slope 0) = k
+    t0 += t_next;
+    ph = next;
+    expected.emplace_back(t0, ph);
+  }
+  // The sequence the issue asks for: crush, stop (unload), separation, flight, recontact.
+  ASSERT_GE(expected.size(), 5u);
+  EXPECT_EQ(expected[1].second, crushing);
+  EXPECT_EQ(expected[2].second, unloaded);
+  EXPECT_EQ(expected[3].second, free_flight);
+  EXPECT_EQ(expected[4].second, unloaded);
+
+  const char* text = R"(units: ips
+nodes: {1: [0, 0], 2: [0, 0]}
+springs: [{nodes: [1, 2], k: 600}]
+masses: [{node: 1, weight: 20}, {node: 2, weight: 5}]
+cushion_materials:
+  foam: {stress: 81.25, modulus: 1500, densification_strain: 0.9}
+cushions: [{node: 1, material: foam, area: 4, thickness: 3}]
+drop: {height: 18}
+analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
+)";
+  const LoadedModel l = read_model_text(text, "ep2.yaml");
+  StructuralSystem s(l.model);
+  DropProblem p(s);
+  std::vector<PadEvent> events;
+  DropObserver obs;
+  obs.event = [&](const PadEvent& e) { events.push_back(e); };
+  const DropResult r = simulate(p, obs);
+  ASSERT_TRUE(r.complete) << r.failure;
+  const PadState state_of[] = {PadState::elastic, PadState::crushing, PadState::unloaded, PadState::free};
+  ASSERT_EQ(events.size(), expected.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].to, state_of[expected[i].second]) << "event " << i;
+    EXPECT_NEAR(events[i].t, expected[i].first, 1e-8) << "event " << i;
+  }
+  EXPECT_LT(r.energy.balance_error, 1e-8);
 }
 
 }  // namespace
