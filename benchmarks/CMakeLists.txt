@@ -1,12 +1,12 @@
 # Google Benchmark programs (DROPGRID_BUILD_BENCHMARKS). Run from the build folder, e.g.
 #   ./benchmarks/bench_foundation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 find_package(benchmark REQUIRED)
-add_executable(bench_foundation bench_foundation.cpp peak_memory.cpp)
+add_executable(bench_foundation bench_foundation.cpp peak_memory.cpp benchmark_main.cpp)
 target_include_directories(bench_foundation PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_foundation PRIVATE dropgrid_core benchmark::benchmark OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_foundation)
 
-add_executable(bench_drop bench_drop.cpp)
+add_executable(bench_drop bench_drop.cpp benchmark_main.cpp)
 target_include_directories(bench_drop PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_drop PRIVATE DROPGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_drop PRIVATE dropgrid_io dropgrid_core benchmark::benchmark OpenMP::OpenMP_CXX)

@@ -8,7 +8,6 @@
 
 #include "core/drop_simulation.hpp"
 #include "core/grid_generator.hpp"
-#include "core/huge_pages.hpp"
 #include "io/model_reader.hpp"
 
 namespace dropgrid {
@@ -53,12 +52,3 @@ BENCHMARK(BM_GridDrop)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace dropgrid
-
-int main(int argc, char** argv) {
-  dropgrid::enable_huge_pages(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -14,7 +14,6 @@
 #include "core/assembly.hpp"
 #include "core/condensed_stiffness.hpp"
 #include "core/grid_generator.hpp"
-#include "core/huge_pages.hpp"
 #include "core/modal_analysis.hpp"
 #include "core/structural_system.hpp"
 
@@ -114,12 +113,3 @@ BENCHMARK(BM_KStarApply) DROPGRID_SIZES;
 
 }  // namespace
 }  // namespace dropgrid
-
-int main(int argc, char** argv) {
-  dropgrid::enable_huge_pages(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -243,6 +243,15 @@ TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
 namespace dropgrid {
 namespace {
 
+// Runs a model and collects its pad events.
+DropResult run_collecting_events(const Model& model, std::vector<PadEvent>& events) {
+  StructuralSystem s(model);
+  DropProblem p(s);
+  DropObserver obs;
+  obs.event = [&](const PadEvent& e) { events.push_back(e); };
+  return simulate(p, obs);
+}
+
 TEST(ElasticPlastic, SingleMassPiecewiseClosedForm) {
   // A 20 lb mass on a pad with k = E A / T = 1500 x 4 / 3 = 2000 lb/in and plateau F = 65 x 4 =
   // 260 lb, dropped at v0 from 18 in. With delta the compression and w = -delta:
@@ -254,7 +263,7 @@ TEST(ElasticPlastic, SingleMassPiecewiseClosedForm) {
   //  6 free: the elastic line is conservative, so the mass bounces with the same amplitude: phase 3
   //    ran from the lowest point (phase angle 0) to separation (angle w tau); this contact spans
   //    the angles -w tau .. w tau, so it lasts 2 tau.
-  // Each phase is solved by hand below; the run must produce exactly these five events, at
+  // Each phase is solved by hand below; the run must produce exactly these six events, at
   // these times. Tolerance: the integration runs at rtol 1e-10, so 1e-8 s on times of ~0.1 s.
   const char* text = R"(units: ips
 nodes: {1: [0, 0]}
@@ -284,12 +293,8 @@ analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol
   const double t_rc = t_sep - 2 * u / g;
   const double t_sep2 = t_rc + 2 * tau;
 
-  StructuralSystem s(l.model);
-  DropProblem p(s);
   std::vector<PadEvent> events;
-  DropObserver obs;
-  obs.event = [&](const PadEvent& e) { events.push_back(e); };
-  const DropResult r = simulate(p, obs);
+  const DropResult r = run_collecting_events(l.model, events);
   ASSERT_TRUE(r.complete) << r.failure;
   const std::vector<std::pair<PadState, PadState>> expected = {
       {PadState::free, PadState::elastic},      {PadState::elastic, PadState::crushing},
@@ -497,12 +502,8 @@ drop: {height: 18}
 analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
 )";
   const LoadedModel l = read_model_text(text, "ep2.yaml");
-  StructuralSystem s(l.model);
-  DropProblem p(s);
   std::vector<PadEvent> events;
-  DropObserver obs;
-  obs.event = [&](const PadEvent& e) { events.push_back(e); };
-  const DropResult r = simulate(p, obs);
+  const DropResult r = run_collecting_events(l.model, events);
   ASSERT_TRUE(r.complete) << r.failure;
   const PadState state_of[] = {PadState::elastic, PadState::crushing, PadState::unloaded, PadState::free};
   ASSERT_EQ(events.size(), expected.size());
