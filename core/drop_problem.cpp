@@ -215,15 +215,19 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* 
   return events;
 }
 
-Kinematics DropProblem::kinematics(const double* y, const double* ydot) {
+const Kinematics& DropProblem::kinematics(const double* y, const double* ydot) {
   const int n = system_->dofs().n_active();
-  Kinematics k{Vector(n), Vector(n), Vector(n)};
+  Kinematics& k = kinematics_;
+  k.u.resize(n);
+  k.v.resize(n);
+  k.a.resize(n);
   k.u.head(n1_) = Eigen::Map<const Vector>(y, n1_);
   k.v.head(n1_) = Eigen::Map<const Vector>(y + n1_, n1_);
   k.a.head(n1_) = Eigen::Map<const Vector>(ydot + n1_, n1_);
   if (n2_ > 0) {
     total_force(y, f_);
-    Eigen::MatrixXd x(n2_, 3);
+    Eigen::MatrixXd& x = x3_;
+    x.resize(n2_, 3);
     const PartitionedMatrix& b = cs_->blocks();
     multiply_transposed(b.k12, y, x.col(0).data(), -1.0, 0.0);
     x.col(0) += f_.tail(n2_);

@@ -66,8 +66,9 @@ class DropProblem final : public OdeSystem {
   /// jumps of massless DOFs. Returns the events (none when every root was spurious).
   std::vector<PadEvent> handle_roots(double t, double* y, const int* roots_found);
 
-  /// Every active DOF's displacement, velocity and acceleration at (y, y').
-  Kinematics kinematics(const double* y, const double* ydot);
+  /// Every active DOF's displacement, velocity and acceleration at (y, y'). The reference stays
+  /// valid until the next call.
+  const Kinematics& kinematics(const double* y, const double* ydot);
 
   const std::vector<CushionPad>& pads() const { return pads_; }
   /// Equation number of pad p's node w.
@@ -103,7 +104,8 @@ class DropProblem final : public OdeSystem {
 
   // Scratch (this object is not thread-safe).
   Vector f_, rhs2_, q2_, v2_, r1_, kv_, cv_;
-  Eigen::MatrixXd x2_;
+  Eigen::MatrixXd x2_, x3_;
+  Kinematics kinematics_;
 
   // Newton matrix
   SparseMatrix newton_pattern_;  // a M + gC + c K, pattern fixed at construction

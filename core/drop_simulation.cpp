@@ -41,7 +41,7 @@ class Tracker {
 
   // Full sample: output nodes, pads and members at (y, ydot); optionally a history row.
   void sample(const double* y, const double* ydot, std::vector<double>* row) {
-    const Kinematics k = p_.kinematics(y, ydot);
+    const Kinematics& k = p_.kinematics(y, ydot);
     update_nodes(k.u, k.v, k.a, row);
     for (std::size_t i = 0; i < pads_.size(); ++i) {
       const double w = k.u(p_.pad_equation(static_cast<int>(i)));

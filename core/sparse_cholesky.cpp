@@ -3,6 +3,7 @@
 #include <cholmod.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -110,12 +111,14 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
-bool SparseCholesky::analyzed() const { return impl_->factor != nullptr; }
+bool SparseCholesky::analyzed() const { return dense_ || impl_->factor != nullptr; }
 
 void SparseCholesky::analyze(const SparseMatrix& lower) {
   if (impl_->factor) cholmod_free_factor(&impl_->factor, &impl_->common);
   factorized_ = false;
   n_ = static_cast<int>(lower.rows());
+  dense_ = n_ <= kDenseLimit;
+  if (dense_) return;
   cholmod_sparse a = view_lower(lower);
   impl_->factor = cholmod_analyze(&a, &impl_->common);
   impl_->check("analysis");
@@ -123,8 +126,26 @@ void SparseCholesky::analyze(const SparseMatrix& lower) {
 }
 
 FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
-  if (!impl_->factor) analyze(lower);
+  if (!analyzed()) analyze(lower);
   if (lower.rows() != n_) throw std::invalid_argument("SparseCholesky: matrix size differs from the analysed one");
+  if (dense_) {
+    // Column-by-column Cholesky of the small matrix; the first non-positive pivot is reported
+    // like CHOLMOD's failed column.
+    dense_l_ = Eigen::MatrixXd(lower).triangularView<Eigen::Lower>();
+    Eigen::MatrixXd& l = dense_l_;
+    for (int j = 0; j < n_; ++j) {
+      double d = l(j, j) - l.row(j).head(j).squaredNorm();
+      if (!(d > 0)) {
+        factorized_ = false;
+        return {FactorStatus::not_positive_definite, j};
+      }
+      d = std::sqrt(d);
+      l(j, j) = d;
+      for (int i = j + 1; i < n_; ++i) l(i, j) = (l(i, j) - l.row(i).head(j).dot(l.row(j).head(j))) / d;
+    }
+    factorized_ = true;
+    return {};
+  }
   cholmod_sparse a = view_lower(lower);
   {
     const BlasThreadScope threaded_blas(max_threads());  // BLAS-3 on supernodes: threads pay
@@ -147,6 +168,13 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
 void SparseCholesky::solve(const double* b, double* x, int ncols) {
   if (!factorized_) throw std::logic_error("SparseCholesky::solve before a successful factorize");
   if (n_ == 0) return;
+  if (dense_) {
+    Eigen::Map<Eigen::MatrixXd> out(x, n_, ncols);
+    if (x != b) out = Eigen::Map<const Eigen::MatrixXd>(b, n_, ncols);
+    dense_l_.triangularView<Eigen::Lower>().solveInPlace(out);
+    dense_l_.transpose().triangularView<Eigen::Upper>().solveInPlace(out);
+    return;
+  }
   cholmod_dense rhs{};
   rhs.nrow = static_cast<size_t>(n_);
   rhs.ncol = static_cast<size_t>(ncols);
@@ -172,6 +200,15 @@ Vector SparseCholesky::solve(const Vector& b) {
 
 PivotReport SparseCholesky::pivot_report(const SparseMatrix& lower) const {
   PivotReport report;
+  if (dense_) {
+    if (!factorized_) return report;
+    for (int j = 0; j < n_; ++j) {
+      const double ajj = lower.coeff(j, j);
+      const double ratio = ajj > 0 ? dense_l_(j, j) * dense_l_(j, j) / ajj : 0.0;
+      if (report.column < 0 || ratio < report.min_ratio) report = {ratio, j};
+    }
+    return report;
+  }
   const cholmod_factor* f = impl_->factor;
   if (!factorized_ || !f) return report;
   const auto* perm = static_cast<const int*>(f->Perm);
@@ -204,6 +241,7 @@ PivotReport SparseCholesky::pivot_report(const SparseMatrix& lower) const {
 }
 
 std::size_t SparseCholesky::factor_nonzeros() const {
+  if (dense_) return static_cast<std::size_t>(n_) * (n_ + 1) / 2;
   const cholmod_factor* f = impl_->factor;
   if (!f) return 0;
   return f->is_super ? f->xsize : f->nzmax;
@@ -212,6 +250,7 @@ std::size_t SparseCholesky::factor_nonzeros() const {
 double SparseCholesky::factor_flops() const { return impl_->common.fl; }
 
 std::size_t SparseCholesky::factor_bytes() const {
+  if (dense_) return static_cast<std::size_t>(n_) * n_ * sizeof(double);
   const cholmod_factor* f = impl_->factor;
   if (!f) return 0;
   if (f->is_super) return f->xsize * sizeof(double) + f->ssize * sizeof(int);
@@ -219,6 +258,7 @@ std::size_t SparseCholesky::factor_bytes() const {
 }
 
 std::string SparseCholesky::ordering_used() const {
+  if (dense_) return "dense";
   const cholmod_factor* f = impl_->factor;
   if (!f) return "none";
   switch (f->ordering) {

@@ -8,12 +8,17 @@
 // CHOLMOD failure (out of memory, invalid input) throws SolverError. CHOLMOD prints nothing.
 // The factor is never turned into an explicit inverse.
 //
+// Matrices of at most kDenseLimit rows are factored densely instead (same interface and
+// statuses): CHOLMOD's fixed cost per call dominates there (the M37 model's K22 is 8 x 8).
+//
 // Not thread-safe: solve() reuses workspace owned by the object.
 #pragma once
 
 #include <cstddef>
 #include <memory>
 #include <string>
+
+#include <Eigen/Dense>
 
 #include "core/sparse_types.hpp"
 
@@ -47,6 +52,8 @@ struct PivotReport {
 
 class SparseCholesky {
  public:
+  static constexpr int kDenseLimit = 64;
+
   explicit SparseCholesky(Ordering ordering = Ordering::amd);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
@@ -84,6 +91,8 @@ class SparseCholesky {
   std::unique_ptr<Impl> impl_;
   int n_ = 0;
   bool factorized_ = false;
+  bool dense_ = false;
+  Eigen::MatrixXd dense_l_;  // dense path: L (lower triangle) of A = L Lᵀ
 };
 
 }  // namespace dropgrid

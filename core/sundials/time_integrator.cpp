@@ -20,6 +20,7 @@ struct TimeIntegrator::Impl {
   IntegratorOptions options;
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
+  N_Vector dky = nullptr;  // dense-output buffer
   void* mem = nullptr;
   bool cvode = false;
   SUNLinearSolver ls = nullptr;
@@ -179,6 +180,7 @@ struct TimeIntegrator::Impl {
     if (ls) SUNLinSolFree(ls);
     if (rk4) ARKodeButcherTable_Free(rk4);
     if (y) N_VDestroy(y);
+    if (dky) N_VDestroy(dky);
     if (ctx) SUNContext_Free(&ctx);
   }
 };
@@ -190,6 +192,7 @@ TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& optio
   impl_->options = options;
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw SolverError("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(system.size(), impl_->ctx);
+  impl_->dky = N_VNew_Serial(system.size(), impl_->ctx);
   std::memcpy(N_VGetArrayPointer_Serial(impl_->y), y0.data(), sizeof(double) * static_cast<std::size_t>(system.size()));
   impl_->create(t0);
 }
@@ -226,10 +229,10 @@ StepResult TimeIntegrator::step(double& t, Vector& y) {
 }
 
 void TimeIntegrator::dense(double t, int k, Vector& out) {
-  N_Vector v = N_VMake_Serial(static_cast<sunindextype>(out.size()), out.data(), impl_->ctx);
+  N_Vector v = impl_->dky;
   const int flag = impl_->cvode ? CVodeGetDky(impl_->mem, t, k, v) : ERKStepGetDky(impl_->mem, t, k, v);
-  N_VDestroy(v);
   impl_->check(flag, "dense output");
+  std::memcpy(out.data(), N_VGetArrayPointer_Serial(v), sizeof(double) * static_cast<std::size_t>(out.size()));
 }
 
 std::vector<int> TimeIntegrator::roots_found() {
