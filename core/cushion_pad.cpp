@@ -99,6 +99,21 @@ double CushionPad::tangent(double delta) const {
   return 0.0;
 }
 
+std::pair<double, double> CushionPad::affine(double delta) const {
+  if (on_elastic_line()) return {-ke_ * c_, ke_};
+  if (on_envelope()) {
+    const double slope = law_ == CushionLaw::report ? 0.0 : envelope_.slope(delta);
+    return {envelope_(delta) - slope * delta, slope};
+  }
+  return {0.0, 0.0};
+}
+
+bool CushionPad::softening() const {
+  for (std::size_t k = 1; k < envelope_.curve.size(); ++k)
+    if (envelope_.curve[k].second < envelope_.curve[k - 1].second) return true;
+  return false;
+}
+
 void CushionPad::roots(double w, double v, double* g) const {
   const double delta = compression(w);
   g[0] = g[1] = g[2] = 1.0;
@@ -122,9 +137,10 @@ void CushionPad::roots(double w, double v, double* g) const {
     case PadState::bottomed: {
       g[0] = v;  // the node turns up: unload
       if (stroke_ && !bottomed_) g[1] = delta - *stroke_;
-      // Where the envelope turns steeper than the elastic line, the pad follows the line.
+      // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
+      // massless node every change of slope is a root.
       const double b = envelope_.next_break(delta);
-      if (std::isfinite(b) && envelope_.slope(b) > ke_) g[2] = delta - b;
+      if (std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_)) g[2] = delta - b;
       break;
     }
     default: break;
@@ -200,9 +216,11 @@ CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
       } else if (slot == 1) {
         bottomed_ = true;
         state_ = PadState::bottomed;
-      } else {  // the envelope steepens beyond the elastic line: keep the current line
+      } else if (envelope_.slope(delta) > ke_) {  // steeper than the elastic line: keep to the line
         c_ = delta - envelope_(delta) / ke_;
         state_ = PadState::unloaded;
+      } else {
+        return std::nullopt;  // a change of slope only (massless node: the caller refactors)
       }
       break;
     default: return std::nullopt;

@@ -58,6 +58,7 @@ class CushionPad {
   PadState state() const { return state_; }
   CushionLaw law() const { return law_; }
   bool bottomed() const { return bottomed_; }
+  double gap() const { return gap_; }
   std::optional<double> stop_time() const { return stop_time_; }
 
   double compression(double w) const { return -(w + gap_); }
@@ -67,6 +68,13 @@ class CushionPad {
   double force(double delta) const;
   /// dF/d delta in the current state (for the Newton matrix).
   double tangent(double delta) const;
+  /// The force as F = A + s delta, exact on the current linear piece of the law around delta
+  /// (pads on massless nodes are solved with the static equations, piece by piece).
+  std::pair<double, double> affine(double delta) const;
+  /// Makes every slope change of the envelope a root (for pads on massless nodes).
+  void track_breaks(bool on) { track_breaks_ = on; }
+  /// Whether the envelope ever softens (a decreasing piece).
+  bool softening() const;
   /// Root functions for node displacement w and velocity v.
   void roots(double w, double v, double* g) const;
 
@@ -91,7 +99,7 @@ class CushionPad {
   CrushForce envelope_;
   double k_ = 0, ke_ = 0, c_ = 0;  // elastic_plastic
   PadState state_ = PadState::free;
-  bool bottomed_ = false, contacted_ = false;
+  bool bottomed_ = false, contacted_ = false, track_breaks_ = false;
   double frozen_crush_ = 0;
   std::optional<double> stop_time_;
 };

@@ -31,20 +31,22 @@ DropProblem::DropProblem(StructuralSystem& system)
     pads_.emplace_back(model, p);
     pad_eq_.push_back(dofs.index(pads_.back().node(), Dof::w));
   }
-  bool massless_pads = false;
   for (std::size_t p = 0; p < pads_.size(); ++p) {
-    if (pad_eq_[p] >= n1_) {
-      massless_pads = true;
-      const Cushion& c = model.cushions[p];
-      if (pads_[p].law() == CushionLaw::elastic_plastic)
-        throw ModelError("cushions[" + std::to_string(p) + "].node",
-                         "law elastic_plastic on a massless node (node " + std::to_string(pads_[p].node_id()) +
-                             ") is not supported yet; give the node mass or use law report");
-      if (c.material >= 0 && !model.cushion_materials[static_cast<std::size_t>(c.material)].curve.empty())
-        throw ModelError("cushions[" + std::to_string(p) + "].material",
-                         "a crush curve on a massless node (node " + std::to_string(pads_[p].node_id()) +
-                             ") is not supported yet; give the node mass or use a plateau stress");
-    }
+    if (pad_eq_[p] < n1_) continue;
+    // A pad on a massless node is part of the static problem K22 q2 = f2 - K21 q: solved piece
+    // by piece of its (hardening) law, each slope change an event.
+    if (pads_[p].softening())
+      throw ModelError("cushions[" + std::to_string(p) + "].material",
+                       "the crush curve of the pad on massless node " + std::to_string(pads_[p].node_id()) +
+                           " softens somewhere: the static problem would have no unique solution; give the node mass");
+    pads_[p].track_breaks(true);
+    massless_pads_.push_back(static_cast<int>(p));
+  }
+  const bool massless_pads = !massless_pads_.empty();
+  piece_.assign(pads_.size(), {0.0, 0.0});
+  if (massless_pads) {
+    k22p_ = cs_->blocks().k22_lower;
+    k22p_factor_.analyze(k22p_);
   }
   const bool massless_loads = n2_ > 0 && f_const_.tail(n2_).cwiseAbs().maxCoeff() > 0;
   need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
@@ -65,9 +67,37 @@ void DropProblem::total_force(const double* q, Vector& f) const {
   f = f_const_;
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
-    const double w = eq < n1_ ? q[eq] : 0.0;  // massless pads: constant force, w not needed
-    f(eq) += pads_[p].force(pads_[p].compression(w));
+    if (eq < n1_) {
+      f(eq) += pads_[p].force(pads_[p].compression(q[eq]));
+    } else {
+      // F = A + s delta = (A - s gap) - s w: the constant part here, the stiffness s in K22'.
+      f(eq) += piece_[p].first - piece_[p].second * pads_[p].gap();
+    }
   }
+}
+
+void DropProblem::update_pieces(const Vector& q2) {
+  if (massless_pads_.empty()) return;
+  bool changed = false;
+  for (int p : massless_pads_) {
+    const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
+    const auto piece = pads_[static_cast<std::size_t>(p)].affine(pads_[static_cast<std::size_t>(p)].compression(q2(e2)));
+    if (piece.second != piece_[static_cast<std::size_t>(p)].second) changed = true;
+    piece_[static_cast<std::size_t>(p)] = piece;
+  }
+  if (!changed && k22p_factor_.factorized()) return;
+  SparseMatrix k = cs_->blocks().k22_lower;
+  for (int p : massless_pads_) {
+    const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
+    k.coeffRef(e2, e2) += piece_[static_cast<std::size_t>(p)].second;
+  }
+  k22p_ = std::move(k);
+  if (!k22p_factor_.factorize(k22p_).ok())
+    throw SolverError("the massless DOFs with their pads are not positive definite");
+}
+
+SparseCholesky& DropProblem::massless_factor() {
+  return massless_pads_.empty() ? const_cast<SparseCholesky&>(cs_->k22_factor()) : k22p_factor_;
 }
 
 void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
@@ -78,7 +108,7 @@ void DropProblem::massless(const double* q, const double* v, const Vector& f, bo
   x2_.col(0) += f.tail(n2_);
   const int cols = want_v2 ? 2 : 1;
   if (want_v2) multiply_transposed(b.k12, v, x2_.col(1).data(), -1.0, 0.0);
-  const_cast<SparseCholesky&>(cs_->k22_factor()).solve(x2_.data(), x2_.data(), cols);
+  massless_factor().solve(x2_.data(), x2_.data(), cols);
   q2_ = x2_.col(0);
   if (want_v2) v2_ = x2_.col(1);
 }
@@ -99,7 +129,16 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
   cv_ = alpha_ * m_.cwiseProduct(Eigen::Map<const Vector>(v, n1_));
   if (beta_ != 0) {
     multiply_transposed(b.k11, v, kv_.data());
-    if (n2_ > 0) multiply_transposed(b.k21, v2_.data(), kv_.data(), 1.0, 1.0);
+    if (n2_ > 0) {
+      if (massless_pads_.empty()) {
+        multiply_transposed(b.k21, v2_.data(), kv_.data(), 1.0, 1.0);
+      } else {  // Rayleigh's K* excludes the pads: its own massless velocities
+        Vector v2_free(n2_);
+        multiply_transposed(b.k12, v, v2_free.data(), -1.0, 0.0);
+        const_cast<SparseCholesky&>(cs_->k22_factor()).solve(v2_free.data(), v2_free.data());
+        multiply_transposed(b.k21, v2_free.data(), kv_.data(), 1.0, 1.0);
+      }
+    }
     cv_ += beta_ * kv_;
   }
   if (has_dashpots_) multiply_transposed(c_d_, v, cv_.data(), 1.0, 1.0);
@@ -162,6 +201,7 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   }
   // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0.
   if (n2_ > 0) {
+    update_pieces(Vector::Zero(n2_));
     total_force(y.data(), f_);
     massless(y.data(), y.data() + n1_, f_, false);
     y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
@@ -200,6 +240,7 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* 
     }
   }
   // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
+  if (n2_ > 0) update_pieces(q2_before);  // also after a change of slope without an event
   if (n2_ > 0 && !events.empty()) {
     total_force(q, f_);
     massless(q, v, f_, false);
@@ -233,7 +274,7 @@ const Kinematics& DropProblem::kinematics(const double* y, const double* ydot) {
     x.col(0) += f_.tail(n2_);
     multiply_transposed(b.k12, y + n1_, x.col(1).data(), -1.0, 0.0);
     multiply_transposed(b.k12, ydot + n1_, x.col(2).data(), -1.0, 0.0);
-    const_cast<SparseCholesky&>(cs_->k22_factor()).solve(x.data(), x.data(), 3);
+    massless_factor().solve(x.data(), x.data(), 3);
     k.u.tail(n2_) = x.col(0);
     k.v.tail(n2_) = x.col(1);
     k.a.tail(n2_) = x.col(2);
@@ -266,6 +307,11 @@ bool DropProblem::newton_setup(double gamma) {
     const int eq = pad_eq_[p];
     if (eq >= n1_) continue;
     const double kt = pads_[p].tangent(pad_delta_[p]);
+    if (kt != 0) m.coeffRef(eq, eq) += gamma * gamma * kt;
+  }
+  for (int p : massless_pads_) {
+    const int eq = pad_eq_[static_cast<std::size_t>(p)];
+    const double kt = piece_[static_cast<std::size_t>(p)].second;
     if (kt != 0) m.coeffRef(eq, eq) += gamma * gamma * kt;
   }
   if (!newton_analyzed_) {

@@ -15,6 +15,10 @@
 // KE0 + E_ext = KE + SE + sum E_pad + E_damp measures the integration. Where a force on a massless
 // DOF steps, the jump of q2 is counted on the quasi-static path, 1/2 (F- + F+) dw.
 //
+// Pads on massless nodes enter the static problem: on each linear piece of its law a pad acts as
+// F = A + s delta, so K22' = K22 + diag(s) and the constants A join f2; every change of piece is
+// an event, where K22' is refactored. Rayleigh's K* keeps the pad-free K22.
+//
 // Newton matrix of an implicit step (gamma from the integrator):
 //   (I - gamma J) x = b  <=>  (a M* + gamma C_d + c K*) x_v = M* b_v - gamma K* b_q,
 //   x_q = b_q + gamma x_v,  a = 1 + gamma alpha,  c = gamma beta + gamma²,
@@ -88,6 +92,10 @@ class DropProblem final : public OdeSystem {
   void total_force(const double* q, Vector& f) const;
   // Solves for q2 (and v2 when want_v2) from q, v and f.
   void massless(const double* q, const double* v, const Vector& f, bool want_v2);
+  // Pads on massless nodes: the linear piece of each law at the massless displacements q2, and
+  // K22' = K22 + their stiffnesses, refactored when a stiffness changed.
+  void update_pieces(const Vector& q2);
+  SparseCholesky& massless_factor();
 
   StructuralSystem* system_;
   CondensedStiffness* cs_;
@@ -99,6 +107,10 @@ class DropProblem final : public OdeSystem {
   bool has_dashpots_;
   std::vector<CushionPad> pads_;
   std::vector<int> pad_eq_;
+  std::vector<int> massless_pads_;                    // pads whose node is massless
+  std::vector<std::pair<double, double>> piece_;      // their force F = A + s delta, per pad
+  SparseMatrix k22p_;                                 // K22 with the massless pads' stiffnesses
+  SparseCholesky k22p_factor_;
   bool need_v2_;
   double initial_kinetic_ = 0;
 

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/drop_simulation.hpp"
+#include "core/error.hpp"
 #include "io/model_reader.hpp"
 
 #include <algorithm>
@@ -252,6 +253,47 @@ DropResult run_collecting_events(const Model& model, std::vector<PadEvent>& even
   return simulate(p, obs);
 }
 
+// The single-mass elastic_plastic closed form of SingleMassPiecewiseClosedForm: a 20 lb mass on
+// an effective pad stiffness k = 2000 lb/in with a 260 lb plateau, dropped from 18 in.
+struct SingleMassEp {
+  double t_y, t_s, d_s, c, t_sep, t_rc, t_sep2;
+  static SingleMassEp solve() {
+    const double g = 386.088, m = 20 / g, k = 2000, F = 260, v0 = std::sqrt(2 * g * 18);
+    const double om = std::sqrt(k / m), dst = m * g / k;
+    // 1: delta(t) = dst (1 - cos wt) + v0/w sin wt = F / k. Solve by bisection on the rising part.
+    auto d1 = [&](double t) { return dst * (1 - std::cos(om * t)) + v0 / om * std::sin(om * t); };
+    double lo = 0, hi = 0.5 * M_PI / om;
+    for (int i = 0; i < 200; ++i) ((d1(0.5 * (lo + hi)) < F / k) ? lo : hi) = 0.5 * (lo + hi);
+    const double t_y = 0.5 * (lo + hi);
+    const double v_y = dst * om * std::sin(om * t_y) + v0 * std::cos(om * t_y);
+    // 2
+    const double a = F / m - g, t_s = t_y + v_y / a, d_s = F / k + v_y * v_y / (2 * a);
+    // 3
+    const double c = d_s - F / k, amp = F / k - dst;
+    const double tau = std::acos(-dst / amp) / om, t_sep = t_s + tau;
+    const double u = -amp * om * std::sin(om * tau);  // delta' at separation (< 0: moving up)
+    // 4
+    const double t_rc = t_sep - 2 * u / g;
+    const double t_sep2 = t_rc + 2 * tau;
+    return {t_y, t_s, d_s, c, t_sep, t_rc, t_sep2};
+  }
+};
+
+// The six events of that history, in order, at their times.
+void expect_single_mass_ep_events(const std::vector<PadEvent>& events, const SingleMassEp& x) {
+  const std::vector<std::pair<PadState, PadState>> expected = {
+      {PadState::free, PadState::elastic},      {PadState::elastic, PadState::crushing},
+      {PadState::crushing, PadState::unloaded}, {PadState::unloaded, PadState::free},
+      {PadState::free, PadState::unloaded},     {PadState::unloaded, PadState::free}};
+  const double times[] = {0.0, x.t_y, x.t_s, x.t_sep, x.t_rc, x.t_sep2};
+  ASSERT_EQ(events.size(), expected.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].from, expected[i].first) << "event " << i;
+    EXPECT_EQ(events[i].to, expected[i].second) << "event " << i;
+    EXPECT_NEAR(events[i].t, times[i], 1e-8) << "event " << i << " " << pad_state_name(events[i].to);
+  }
+}
+
 TEST(ElasticPlastic, SingleMassPiecewiseClosedForm) {
   // A 20 lb mass on a pad with k = E A / T = 1500 x 4 / 3 = 2000 lb/in and plateau F = 65 x 4 =
   // 260 lb, dropped at v0 from 18 in. With delta the compression and w = -delta:
@@ -275,43 +317,42 @@ drop: {height: 18}
 analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
 )";
   const LoadedModel l = read_model_text(text, "ep.yaml");
-  const double g = 386.088, m = 20 / g, k = 2000, F = 260, v0 = std::sqrt(2 * g * 18);
-  const double om = std::sqrt(k / m), dst = m * g / k;
-  // 1: delta(t) = dst (1 - cos wt) + v0/w sin wt = F / k. Solve by bisection on the rising part.
-  auto d1 = [&](double t) { return dst * (1 - std::cos(om * t)) + v0 / om * std::sin(om * t); };
-  double lo = 0, hi = 0.5 * M_PI / om;
-  for (int i = 0; i < 200; ++i) ((d1(0.5 * (lo + hi)) < F / k) ? lo : hi) = 0.5 * (lo + hi);
-  const double t_y = 0.5 * (lo + hi);
-  const double v_y = dst * om * std::sin(om * t_y) + v0 * std::cos(om * t_y);
-  // 2
-  const double a = F / m - g, t_s = t_y + v_y / a, d_s = F / k + v_y * v_y / (2 * a);
-  // 3
-  const double c = d_s - F / k, amp = F / k - dst;
-  const double tau = std::acos(-dst / amp) / om, t_sep = t_s + tau;
-  const double u = -amp * om * std::sin(om * tau);  // delta' at separation (< 0: moving up)
-  // 4
-  const double t_rc = t_sep - 2 * u / g;
-  const double t_sep2 = t_rc + 2 * tau;
-
+  const SingleMassEp x = SingleMassEp::solve();
   std::vector<PadEvent> events;
   const DropResult r = run_collecting_events(l.model, events);
   ASSERT_TRUE(r.complete) << r.failure;
-  const std::vector<std::pair<PadState, PadState>> expected = {
-      {PadState::free, PadState::elastic},      {PadState::elastic, PadState::crushing},
-      {PadState::crushing, PadState::unloaded}, {PadState::unloaded, PadState::free},
-      {PadState::free, PadState::unloaded},     {PadState::unloaded, PadState::free}};
-  const double times[] = {0.0, t_y, t_s, t_sep, t_rc, t_sep2};
-  ASSERT_EQ(events.size(), expected.size());
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    EXPECT_EQ(events[i].from, expected[i].first) << "event " << i;
-    EXPECT_EQ(events[i].to, expected[i].second) << "event " << i;
-    EXPECT_NEAR(events[i].t, times[i], 1e-8) << "event " << i << " " << pad_state_name(events[i].to);
-  }
+  expect_single_mass_ep_events(events, x);
   ASSERT_TRUE(r.pads[0].stop_time);
-  EXPECT_NEAR(*r.pads[0].stop_time, t_s, 1e-8);
-  EXPECT_NEAR(r.pads[0].max_crush, d_s, 1e-7 * d_s);
+  EXPECT_NEAR(*r.pads[0].stop_time, x.t_s, 1e-8);
+  EXPECT_NEAR(r.pads[0].max_crush, x.d_s, 1e-7 * x.d_s);
   EXPECT_LT(r.energy.balance_error, 1e-8);
-  EXPECT_NEAR(r.pads[0].max_crush - c, F / k, 1e-7);  // the permanent set c, from the stop
+  EXPECT_NEAR(r.pads[0].max_crush - x.c, 260.0 / 2000.0, 1e-7);  // the permanent set c, from the stop
+}
+
+TEST(ElasticPlastic, PadOnMasslessNodeBehindASpring) {
+  // The same mass, now on a 6000 lb/in spring whose lower, massless end stands on a pad of
+  // stiffness 3000 lb/in (modulus 2250) and the same 260 lb plateau. The massless node is in
+  // static equilibrium (spring force = pad force), so the mass sees the two in series:
+  // 6000 x 3000 / 9000 = 2000 lb/in, then the plateau; it unloads, separates (spring and pad
+  // force reach 0 together) and recontacts exactly like the single mass on a 2000 lb/in pad.
+  // This runs the massless path (the pad in the static problem, piece by piece) against the
+  // closed form of the massed one.
+  const char* text = R"(units: ips
+nodes: {1: [0, 0], 2: [0, 0]}
+springs: [{nodes: [1, 2], k: 6000}]
+masses: [{node: 1, weight: 20}]
+cushion_materials:
+  foam: {stress: 65, modulus: 2250, densification_strain: 0.9}
+cushions: [{node: 2, material: foam, area: 4, thickness: 3}]
+drop: {height: 18}
+analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
+)";
+  const LoadedModel l = read_model_text(text, "ep_massless.yaml");
+  std::vector<PadEvent> events;
+  const DropResult r = run_collecting_events(l.model, events);
+  ASSERT_TRUE(r.complete) << r.failure;
+  expect_single_mass_ep_events(events, SingleMassEp::solve());
+  EXPECT_LT(r.energy.balance_error, 1e-8);
 }
 
 }  // namespace
@@ -512,6 +553,35 @@ analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol
     EXPECT_NEAR(events[i].t, expected[i].first, 1e-8) << "event " << i;
   }
   EXPECT_LT(r.energy.balance_error, 1e-8);
+}
+
+}  // namespace
+}  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+TEST(ElasticPlastic, SofteningCurveOnMasslessNodeIsRejected) {
+  // model-format.md: a pad on a massless node must not have a softening envelope.
+  const char* text = R"(units: ips
+nodes: {1: [0, 0], 2: [0, 0]}
+springs: [{nodes: [1, 2], k: 6000}]
+masses: [{node: 1, weight: 20}]
+cushion_materials:
+  foam: {modulus: 2250, curve: [[0, 0], [0.01, 35], [0.03, 27.8], [0.7, 27.8]]}
+cushions: [{node: 2, material: foam, area: 4, thickness: 3}]
+analysis: {t_end: 0.1, output_interval: 1e-3, cushion_law: elastic_plastic}
+)";
+  const LoadedModel l = read_model_text(text, "soft.yaml");
+  StructuralSystem s(l.model);
+  try {
+    DropProblem p(s);
+    FAIL() << "accepted a softening pad on a massless node";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.key(), "cushions[0].material");
+    EXPECT_NE(std::string(e.what()).find("softens"), std::string::npos);
+    EXPECT_EQ(l.sources.format(e).rfind("soft.yaml:7:", 0), 0u) << l.sources.format(e);
+  }
 }
 
 }  // namespace
