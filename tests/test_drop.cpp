@@ -4,10 +4,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 
 #include <Eigen/Dense>
 
 #include "core/drop_simulation.hpp"
+#include "core/grid_generator.hpp"
 #include "core/error.hpp"
 #include "io/model_reader.hpp"
 
@@ -582,6 +584,74 @@ analysis: {t_end: 0.1, output_interval: 1e-3, cushion_law: elastic_plastic}
     EXPECT_NE(std::string(e.what()).find("softens"), std::string::npos);
     EXPECT_EQ(l.sources.format(e).rfind("soft.yaml:7:", 0), 0u) << l.sources.format(e);
   }
+}
+
+}  // namespace
+}  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+TEST(Events, SimultaneousStopsAreHandledTogether) {
+  // Two identical, unconnected masses on identical pads stop at the same instant: both stops are
+  // one root, handled together, each reported once (no chattering), at the closed-form time.
+  Model m;
+  m.units = UnitSystem::ips;
+  m.gravity = 386.088;
+  m.nodes = {{1, 0, 0}, {2, 10, 0}};
+  m.index_nodes();
+  for (int i = 0; i < 2; ++i) {
+    m.masses.push_back({i, 20 / m.gravity, 0, 0, true});
+    Cushion c;
+    c.node = i;
+    c.force = 247;
+    m.cushions.push_back(c);
+  }
+  const double v0 = std::sqrt(2 * m.gravity * 18), a = 247 / (20 / m.gravity) - m.gravity;
+  m.drop = {true, 18.0, -v0};
+  m.analysis.given = true;
+  m.analysis.t_end = 0.05;
+  m.analysis.output_interval = 1e-3;
+  m.output_nodes = {0, 1};
+  std::vector<PadEvent> events;
+  const DropResult r = run_collecting_events(m, events);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_EQ(events.size(), 4u);  // two contacts at 0, two stops
+  EXPECT_EQ(events[2].t, events[3].t);
+  EXPECT_NE(events[2].node_id, events[3].node_id);
+  EXPECT_NEAR(events[2].t, v0 / a, 1e-9 * v0 / a);
+}
+
+TEST(Events, HundredsOfPads) {
+  // A 21 x 21 grid with a report pad at every other node (121 pads): every pad starts crushing
+  // at impact, and each changes state at most once more; events come in time order and the
+  // energy balance closes (the many restarts do not spoil the integration).
+  Model m = make_grid_model({.nx = 21, .ny = 21, .pad_every = 2});
+  m.analysis.given = true;
+  m.analysis.t_end = 0.03;
+  m.analysis.output_interval = 1e-3;
+  m.analysis.integrator = Integrator::erk;
+  m.output_nodes = {0};
+  ASSERT_EQ(m.cushions.size(), 121u);
+  std::vector<PadEvent> events;
+  const DropResult r = run_collecting_events(m, events);
+  ASSERT_TRUE(r.complete) << r.failure;
+  std::map<int, int> per_pad;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (i > 0) {
+      EXPECT_GE(events[i].t, events[i - 1].t);
+    }
+    ++per_pad[events[i].node_id];
+    if (events[i].t == 0) {
+      EXPECT_EQ(events[i].to, PadState::crushing);
+    } else {
+      EXPECT_EQ(events[i].to, PadState::off);
+    }
+  }
+  EXPECT_EQ(per_pad.size(), 121u);
+  for (const auto& [node, count] : per_pad) EXPECT_LE(count, 2) << "node " << node;
+  EXPECT_GT(events.size(), 121u + 50u);  // most pads stop within 30 ms
+  EXPECT_LT(r.energy.balance_error, 1e-6);
 }
 
 }  // namespace
