@@ -169,10 +169,23 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
   if (!factorized_) throw std::logic_error("SparseCholesky::solve before a successful factorize");
   if (n_ == 0) return;
   if (dense_) {
-    Eigen::Map<Eigen::MatrixXd> out(x, n_, ncols);
-    if (x != b) out = Eigen::Map<const Eigen::MatrixXd>(b, n_, ncols);
-    dense_l_.triangularView<Eigen::Lower>().solveInPlace(out);
-    dense_l_.transpose().triangularView<Eigen::Upper>().solveInPlace(out);
+    // Plain substitutions: for a few right-hand sides of a small matrix they beat blocked kernels.
+    const double* l = dense_l_.data();
+    const int n = n_;
+    for (int c = 0; c < ncols; ++c) {
+      const double* bc = b + static_cast<std::ptrdiff_t>(c) * n;
+      double* xc = x + static_cast<std::ptrdiff_t>(c) * n;
+      for (int i = 0; i < n; ++i) {  // L y = b
+        double v = bc[i];
+        for (int j = 0; j < i; ++j) v -= l[i + j * n] * xc[j];
+        xc[i] = v / l[i + i * n];
+      }
+      for (int i = n - 1; i >= 0; --i) {  // Lᵀ x = y
+        double v = xc[i];
+        for (int j = i + 1; j < n; ++j) v -= l[j + i * n] * xc[j];
+        xc[i] = v / l[i + i * n];
+      }
+    }
     return;
   }
   cholmod_dense rhs{};
