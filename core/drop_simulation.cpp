@@ -169,6 +169,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   io.atol = an.atol;
   io.h = an.h;
   io.t_stop = an.t_end;
+  io.max_steps = an.max_steps;
   TimeIntegrator integ(problem, io, 0.0, y);
   double t = 0;
   try {

@@ -93,6 +93,7 @@ struct Analysis {
   double atol = 1e-10;
   std::optional<double> h;
   CushionLaw cushion_law = CushionLaw::report;
+  long max_steps = 0;  // integrator steps allowed in all (0 = no limit); dropgrid's extension
 };
 
 struct Model {

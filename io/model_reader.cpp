@@ -293,7 +293,7 @@ class Reader {
   }
 
   void read_analysis(const YamlField& f) {
-    f.check_keys({"t_end", "output_interval", "integrator", "rtol", "atol", "h", "cushion_law"},
+    f.check_keys({"t_end", "output_interval", "integrator", "rtol", "atol", "h", "cushion_law", "max_steps"},
                  {"t_end", "output_interval"});
     Analysis& a = m_.analysis;
     a.given = true;
@@ -310,6 +310,7 @@ class Reader {
     a.h = f.optional_positive("h");
     if (a.integrator == Integrator::rk4 && !a.h) f.fail("integrator rk4 needs the step h");
     if (auto law = f.get("cushion_law")) a.cushion_law = law_of(*law);
+    if (auto m = f.get("max_steps")) a.max_steps = m->positive_integer();
   }
 
   void read_output(const std::optional<YamlField>& f) {

@@ -77,7 +77,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   s["integrator"] = integrator_name(m.analysis.integrator);
   s["complete"] = r.complete;
   if (!r.complete) s["failure"] = r.failure;
-  s["t_end"] = r.t_reached;
+  s["t_reached"] = r.t_reached;
   s["dofs"] = {{"active", system.dofs().n_active()}, {"mass", system.n_massed()}, {"condensed", system.n_massless()}};
   s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count},
                 {"newton_setups", r.stats.newton_setups}, {"wall_time_s", r.wall_time_s}};

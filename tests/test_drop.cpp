@@ -656,3 +656,34 @@ TEST(Events, HundredsOfPads) {
 
 }  // namespace
 }  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+TEST(Drop, SolverFailureKeepsTheHistorySoFar) {
+  // analysis.max_steps stops the run like any solver failure: not complete, the reason and the
+  // time given, the rows up to there delivered.
+  const char* text = R"(units: ips
+nodes: {1: [0, 0]}
+masses: [{node: 1, weight: 20}]
+cushions: [{node: 1, force: 247}]
+drop: {height: 18}
+analysis: {t_end: 0.05, output_interval: 1e-4, integrator: rk4, h: 1e-5, max_steps: 1000}
+)";
+  const LoadedModel l = read_model_text(text, "fail.yaml");
+  StructuralSystem s(l.model);
+  DropProblem p(s);
+  std::vector<double> times;
+  DropObserver obs;
+  obs.row = [&](double t, const std::vector<double>&) { times.push_back(t); };
+  const DropResult r = simulate(p, obs);
+  EXPECT_FALSE(r.complete);
+  EXPECT_NE(r.failure.find("max_steps = 1000"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("at t = 0.01"), std::string::npos) << r.failure;  // 1000 steps of 1e-5 s
+  EXPECT_NEAR(r.t_reached, 0.01, 1e-9);
+  ASSERT_FALSE(times.empty());
+  EXPECT_NEAR(times.back(), 0.01, 1e-9);  // rows up to the failure, none beyond
+}
+
+}  // namespace
+}  // namespace dropgrid

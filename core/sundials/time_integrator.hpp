@@ -28,6 +28,7 @@ struct IntegratorOptions {
   double rtol = 1e-8, atol = 1e-10;
   std::optional<double> h;  // fixed step (rk4)
   double t_stop = 0;        // never step past this time
+  long max_steps = 0;       // steps allowed in all, over every restart (0 = no limit)
 };
 
 struct IntegratorStats {
