@@ -16,6 +16,7 @@ DropProblem::DropProblem(StructuralSystem& system)
       m_(system.condensed_mass()),
       alpha_(system.model().damping.alpha),
       beta_(system.model().damping.beta),
+      k22p_factor_(system.options().ordering),
       newton_factor_(system.options().ordering) {
   const Model& model = system.model();
   const DofMap& dofs = system.dofs();
@@ -44,10 +45,6 @@ DropProblem::DropProblem(StructuralSystem& system)
   }
   const bool massless_pads = !massless_pads_.empty();
   piece_.assign(pads_.size(), {0.0, 0.0});
-  if (massless_pads) {
-    k22p_ = cs_->blocks().k22_lower;
-    k22p_factor_.analyze(k22p_);
-  }
   const bool massless_loads = n2_ > 0 && f_const_.tail(n2_).cwiseAbs().maxCoeff() > 0;
   need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
 
@@ -78,26 +75,29 @@ void DropProblem::total_force(const double* q, Vector& f) const {
 
 void DropProblem::update_pieces(const Vector& q2) {
   if (massless_pads_.empty()) return;
-  bool changed = false;
+  bool changed = false, stiff = false;
   for (int p : massless_pads_) {
-    const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
-    const auto piece = pads_[static_cast<std::size_t>(p)].affine(pads_[static_cast<std::size_t>(p)].compression(q2(e2)));
-    if (piece.second != piece_[static_cast<std::size_t>(p)].second) changed = true;
-    piece_[static_cast<std::size_t>(p)] = piece;
+    const auto i = static_cast<std::size_t>(p);
+    const int e2 = pad_eq_[i] - n1_;
+    const auto piece = pads_[i].affine(pads_[i].compression(q2(e2)));
+    if (piece.second != piece_[i].second) changed = true;
+    if (piece.second != 0) stiff = true;
+    piece_[i] = piece;
   }
-  if (!changed && k22p_factor_.factorized()) return;
+  pads_stiffen_ = stiff;
+  // Without pad stiffness K22' is K22 itself: its factor serves (massless_factor()).
+  if (!stiff || (!changed && k22p_factor_.factorized())) return;
   SparseMatrix k = cs_->blocks().k22_lower;
   for (int p : massless_pads_) {
     const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
     k.coeffRef(e2, e2) += piece_[static_cast<std::size_t>(p)].second;
   }
-  k22p_ = std::move(k);
-  if (!k22p_factor_.factorize(k22p_).ok())
-    throw SolverError("the massless DOFs with their pads are not positive definite");
+  if (!k22p_factor_.analyzed()) k22p_factor_.analyze(k);
+  if (!k22p_factor_.factorize(k).ok()) throw SolverError("the massless DOFs with their pads are not positive definite");
 }
 
 SparseCholesky& DropProblem::massless_factor() {
-  return massless_pads_.empty() ? const_cast<SparseCholesky&>(cs_->k22_factor()) : k22p_factor_;
+  return pads_stiffen_ ? k22p_factor_ : const_cast<SparseCholesky&>(cs_->k22_factor());
 }
 
 void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
@@ -130,7 +130,7 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
   if (beta_ != 0) {
     multiply_transposed(b.k11, v, kv_.data());
     if (n2_ > 0) {
-      if (massless_pads_.empty()) {
+      if (!pads_stiffen_) {
         multiply_transposed(b.k21, v2_.data(), kv_.data(), 1.0, 1.0);
       } else {  // Rayleigh's K* excludes the pads: its own massless velocities
         Vector v2_free(n2_);

@@ -109,8 +109,8 @@ class DropProblem final : public OdeSystem {
   std::vector<int> pad_eq_;
   std::vector<int> massless_pads_;                    // pads whose node is massless
   std::vector<std::pair<double, double>> piece_;      // their force F = A + s delta, per pad
-  SparseMatrix k22p_;                                 // K22 with the massless pads' stiffnesses
-  SparseCholesky k22p_factor_;
+  SparseCholesky k22p_factor_;                        // K22 + the massless pads' stiffnesses
+  bool pads_stiffen_ = false;                         // some massless pad has stiffness now
   bool need_v2_;
   double initial_kinetic_ = 0;
 
