@@ -70,8 +70,19 @@ ElementMatrix GridMember::stiffness() const {
 }
 
 MemberEndForces GridMember::end_forces(const ElementVector& u) const {
-  const Eigen::Matrix<double, 6, 1> f = local_matrix(length_, EI_, GJ_) * (rotation(c_, s_) * u);
-  return {f(0), f(1), f(2), f(3), f(4), f(5)};
+  // The local stiffness applied term by term (this runs for every member at every step of a
+  // drop): local rotations t = c rx + s ry, b = -s rx + c ry at both ends.
+  const double L = length_, kb = EI_ / (L * L * L), kt = GJ_ / L;
+  const double wa = u(0), ta = c_ * u(1) + s_ * u(2), ba = -s_ * u(1) + c_ * u(2);
+  const double wb = u(3), tb = c_ * u(4) + s_ * u(5), bb = -s_ * u(4) + c_ * u(5);
+  MemberEndForces f;
+  f.shear_a = kb * (12 * (wa - wb) - 6 * L * (ba + bb));
+  f.shear_b = -f.shear_a;
+  f.moment_a = kb * L * (-6 * (wa - wb) + L * (4 * ba + 2 * bb));
+  f.moment_b = kb * L * (-6 * (wa - wb) + L * (2 * ba + 4 * bb));
+  f.torque_a = kt * (ta - tb);
+  f.torque_b = -f.torque_a;
+  return f;
 }
 
 }  // namespace dropgrid

@@ -194,3 +194,21 @@ TEST(LumpedMassAndLoad, Values) {
 
 }  // namespace
 }  // namespace dropgrid
+
+namespace dropgrid {
+namespace {
+
+TEST(GridMember, EndForcesEqualTheLocalStiffnessTimesTheLocalDisplacements) {
+  // end_forces() applies the local matrix term by term; check it against T-transformed K u for
+  // arbitrary displacements of an inclined member.
+  const GridMember m(0, 1, 1, 2, 8, -3, 4e6, 1.5e6);
+  ElementVector u(6);
+  u << 0.01, -0.002, 0.003, -0.02, 0.001, -0.004;
+  const ElementVector f = m.local_stiffness() * (m.transformation() * u);
+  const MemberEndForces e = m.end_forces(u);
+  const double got[6] = {e.shear_a, e.torque_a, e.moment_a, e.shear_b, e.torque_b, e.moment_b};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(got[i], f(i), 1e-12 * f.cwiseAbs().maxCoeff()) << i;
+}
+
+}  // namespace
+}  // namespace dropgrid
