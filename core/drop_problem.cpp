@@ -93,7 +93,10 @@ void DropProblem::update_pieces(const Vector& q2) {
     k.coeffRef(e2, e2) += piece_[static_cast<std::size_t>(p)].second;
   }
   if (!k22p_factor_.analyzed()) k22p_factor_.analyze(k);
-  if (!k22p_factor_.factorize(k).ok()) throw SolverError("the massless DOFs with their pads are not positive definite");
+  if (!k22p_factor_.factorize(k).ok()) {
+    pads_stiffen_ = false;  // leave a usable factor (K22's) behind for the final report
+    throw SolverError("the massless DOFs with their pads are not positive definite");
+  }
 }
 
 SparseCholesky& DropProblem::massless_factor() {
