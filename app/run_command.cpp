@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -14,19 +15,32 @@
 namespace dropgrid::app {
 namespace {
 
+// Tables on the terminal stop after this many rows; summary.json has them all.
+constexpr std::size_t kMaxRows = 20;
+
+void print_more(std::size_t total) {
+  if (total > kMaxRows) std::printf("%8s (%zu more in summary.json)\n", "...", total - kMaxRows);
+}
+
 void print_summary(const Model& model, const StructuralSystem& system, const DropResult& r, const std::string& out) {
   std::printf("%s: %d active DOFs (%d massed, %d condensed), integrator %s\n",
               model.name.empty() ? "model" : model.name.c_str(), system.dofs().n_active(), system.n_massed(),
               system.n_massless(), integrator_name(model.analysis.integrator));
   std::printf("%8s %12s %12s %12s\n", "node", "peak g", "min g", "min w");
-  for (const NodePeaks& n : r.nodes) std::printf("%8d %12.4g %12.4g %12.4g\n", n.node_id, n.peak_accel_g, n.min_accel_g, n.min_w);
+  for (std::size_t i = 0; i < std::min(kMaxRows, r.nodes.size()); ++i) {
+    const NodePeaks& n = r.nodes[i];
+    std::printf("%8d %12.4g %12.4g %12.4g\n", n.node_id, n.peak_accel_g, n.min_accel_g, n.min_w);
+  }
+  print_more(r.nodes.size());
   if (!r.pads.empty()) {
     std::printf("%8s %12s %12s %9s\n", "pad", "max crush", "stop time", "bottomed");
-    for (const PadSummary& p : r.pads) {
+    for (std::size_t i = 0; i < std::min(kMaxRows, r.pads.size()); ++i) {
+      const PadSummary& p = r.pads[i];
       char stop[32] = "-";
       if (p.stop_time) std::snprintf(stop, sizeof stop, "%.6g", *p.stop_time);
       std::printf("%8d %12.4g %12s %9s\n", p.node_id, p.max_crush, stop, p.bottomed ? "yes" : "no");
     }
+    print_more(r.pads.size());
   }
   std::printf("energy balance error %.3g; %ld steps, %ld rhs evaluations, %zu events, %.3g s\n", r.energy.balance_error,
               r.stats.steps, r.stats.rhs_evals, r.events_count, r.wall_time_s);
@@ -48,7 +62,7 @@ class ProgressBar {
     shown_ = true;
     const double f = std::min(1.0, t / t_end_);
     const int width = 40, done = static_cast<int>(f * width);
-    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  t = %.4g s", done, "########################################", width - done, "",
+    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  t = %.4g s\033[K", done, "########################################", width - done, "",
                  100 * f, t);
     std::fflush(stderr);
   }
