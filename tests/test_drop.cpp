@@ -96,11 +96,6 @@ INSTANTIATE_TEST_SUITE_P(Integrators, EveryIntegrator,
                          ::testing::Values(Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4),
                          [](const auto& info_) { return std::string(integrator_name(info_.param)); });
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 DropResult run_m37(const char* file, Integrator integrator) {
   static std::vector<std::unique_ptr<LoadedModel>> keep;  // the system refers to its model
@@ -164,11 +159,6 @@ TEST(M37, UncushionedM7DoesNotSignificantlyAffectTheMainMasses) {
   EXPECT_NEAR(b.pads[0].max_crush / a.pads[0].max_crush, mean_a / mean_b, 0.01);
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 // Masses of 20, 10 and 30 lb at 0, 12 and 24 in on one beam, with pads of the given forces under
 // each (0 = no pad).
@@ -240,11 +230,6 @@ TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
   EXPECT_GT(without_damping, 100 * e.balance_error);
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 // Runs a model and collects its pad events.
 DropResult run_collecting_events(const Model& model, std::vector<PadEvent>& events) {
@@ -357,11 +342,6 @@ analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol
   EXPECT_LT(r.energy.balance_error, 1e-8);
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 TEST(M37, RegressionAgainstStoredValues) {
   // Stored values from the report's own method, fixed-step RK4 with h = 1 us (40,000 steps),
@@ -414,11 +394,6 @@ TEST(M37, RegressionAgainstStoredValues) {
   }
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 // Exact solution of a linear two-mass system M x'' + K x = f over one phase (constant K, f):
 // modal superposition in y = M^1/2 x; a zero eigenvalue (rigid mode) moves with constant
@@ -557,11 +532,6 @@ analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol
   EXPECT_LT(r.energy.balance_error, 1e-8);
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 TEST(ElasticPlastic, SofteningCurveOnMasslessNodeIsRejected) {
   // model-format.md: a pad on a massless node must not have a softening envelope.
@@ -586,11 +556,6 @@ analysis: {t_end: 0.1, output_interval: 1e-3, cushion_law: elastic_plastic}
   }
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 TEST(Events, SimultaneousStopsAreHandledTogether) {
   // Two identical, unconnected masses on identical pads stop at the same instant: both stops are
@@ -654,11 +619,6 @@ TEST(Events, HundredsOfPads) {
   EXPECT_LT(r.energy.balance_error, 1e-6);
 }
 
-}  // namespace
-}  // namespace dropgrid
-
-namespace dropgrid {
-namespace {
 
 TEST(Drop, SolverFailureKeepsTheHistorySoFar) {
   // analysis.max_steps stops the run like any solver failure: not complete, the reason and the
