@@ -1,9 +1,11 @@
 // Drop-run benchmarks (issue 3): the M37 model for each integrator (target: under 2 ms wall on
 // one core for bdf and erk, 60 ms of impact), and a 100 x 40 grid (12,000 DOFs) with a pad at
 // every fourth node, 20 ms of impact with bdf (target: under 10 s). Results are discarded;
-// counters report steps and events.
+// counters report steps and events. The M37 runs are repeated at three relative tolerances
+// (the spec's default 1e-8, 1e-6, 1e-5): the step count, not the cost of a step, decides there.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/drop_simulation.hpp"
@@ -27,17 +29,22 @@ void run_model(benchmark::State& state, Model& m) {
   state.counters["dofs"] = s.dofs().n_active();
 }
 
+// Argument: -log10(rtol) (atol stays the spec's 1e-10 in). 8 is the spec's default.
 void BM_M37(benchmark::State& state, Integrator integrator) {
   LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
   l.model.analysis.integrator = integrator;
   l.model.analysis.t_end = 0.06;
   l.model.analysis.h = 2e-6;
+  l.model.analysis.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
   run_model(state, l.model);
 }
-BENCHMARK_CAPTURE(BM_M37, bdf, Integrator::bdf)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_M37, adams, Integrator::adams)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_M37, erk, Integrator::erk)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_M37, rk4, Integrator::rk4)->Unit(benchmark::kMillisecond)->UseRealTime();
+void tolerances(benchmark::internal::Benchmark* b) {
+  b->ArgName("rtol_exp")->Arg(8)->Arg(6)->Arg(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK_CAPTURE(BM_M37, bdf, Integrator::bdf)->Apply(tolerances);
+BENCHMARK_CAPTURE(BM_M37, adams, Integrator::adams)->Apply(tolerances);
+BENCHMARK_CAPTURE(BM_M37, erk, Integrator::erk)->Apply(tolerances);
+BENCHMARK_CAPTURE(BM_M37, rk4, Integrator::rk4)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GridDrop(benchmark::State& state) {
   Model m = make_grid_model({.nx = 100, .ny = 40, .pad_every = 4});

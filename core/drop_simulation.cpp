@@ -68,13 +68,20 @@ class Tracker {
     last_u_ = k.u;
   }
 
-  // Cheap sample of massed output nodes only (between step ends).
-  void sample_massed(const double* y, const double* ydot) {
+  // Peaks of massed output nodes inside a step, from their values at its start (0), middle (m)
+  // and end (1): the vertex of the parabola through the three samples when it lies inside the
+  // step. Its error is O((omega h)^3) of the amplitude, where the middle sample alone misses a
+  // peak by up to (omega h)^2 / 32.
+  void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
+                     const double* yd1) {
     const int n1 = p_.n1();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
       if (eq < 0 || eq >= n1) continue;
-      peak(nodes_[i], y[eq], ydot[n1 + eq]);
+      const double w = vertex(y0[eq], ym[eq], y1[eq]);
+      const double a = vertex(yd0[n1 + eq], ydm[n1 + eq], yd1[n1 + eq]);
+      peak(nodes_[i], ym[eq], ydm[n1 + eq]);
+      peak(nodes_[i], w, a);
     }
   }
 
@@ -88,6 +95,15 @@ class Tracker {
   Vector last_u_;
 
  private:
+  // Extreme value of the parabola through (-1, f0), (0, fm), (1, f1) on [-1, 1]; fm when its
+  // vertex lies outside.
+  static double vertex(double f0, double fm, double f1) {
+    const double curvature = f0 - 2 * fm + f1;
+    if (curvature == 0) return fm;
+    const double s = (f0 - f1) / (2 * curvature);
+    if (!(std::abs(s) < 1)) return fm;
+    return fm + 0.5 * s * (f1 - f0) + 0.5 * s * s * curvature;
+  }
   void peak(NodePeaks& n, double w, double a) {
     const double ag = model_.gravity > 0 ? a / model_.gravity : a;
     if (!started_) {
@@ -146,7 +162,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   for (const PadEvent& e : events) report(e);
 
   const int n = problem.size();
-  Vector ydot(n), ys(n), yds(n);
+  Vector ydot(n), ys(n), yds(n), y0(n), yd0(n);
   std::vector<double> row;
   auto emit = [&](double t, const double* yy, const double* yd) {
     row.clear();
@@ -175,6 +191,8 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   try {
     while (t < an.t_end - eps_t) {
       const double t_prev = t;
+      y0 = y;
+      yd0 = ydot;
       const StepResult r = integ.step(t, y);
       // Rows strictly inside the step (and at its end unless an event happens there).
       while (next_row <= last_row && row_time(next_row) <= t + eps_t) {
@@ -186,15 +204,15 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
         emit(tr, ys.data(), yds.data());
         ++next_row;
       }
-      // Peaks inside the step and at its end. (The interpolant's derivative is not used inside
-      // steps so short that its differences would be rounding.)
+      // Peaks inside the step (the interpolant's derivative is not used inside steps so short
+      // that its differences would be rounding) and at its end.
+      integ.dense(t, 1, ydot);
       if (t - t_prev > 1e-6 * interval) {
         const double tm = 0.5 * (t_prev + t);
         integ.dense(tm, 0, ys);
         integ.dense(tm, 1, yds);
-        track.sample_massed(ys.data(), yds.data());
+        track.peaks_in_step(y0.data(), yd0.data(), ys.data(), yds.data(), y.data(), ydot.data());
       }
-      integ.dense(t, 1, ydot);
       track.sample(y.data(), ydot.data(), nullptr);
 
       if (observer.step) observer.step(t);

@@ -143,6 +143,10 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
       l(j, j) = d;
       for (int i = j + 1; i < n_; ++i) l(i, j) = (l(i, j) - l.row(i).head(j).dot(l.row(j).head(j))) / d;
     }
+    // A⁻¹ = L⁻ᵀ L⁻¹, by substitutions on the identity.
+    dense_inverse_ = Eigen::MatrixXd::Identity(n_, n_);
+    l.triangularView<Eigen::Lower>().solveInPlace(dense_inverse_);
+    l.triangularView<Eigen::Lower>().transpose().solveInPlace(dense_inverse_);
     factorized_ = true;
     return {};
   }
@@ -169,22 +173,17 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
   if (!factorized_) throw std::logic_error("SparseCholesky::solve before a successful factorize");
   if (n_ == 0) return;
   if (dense_) {
-    // Plain substitutions: for a few right-hand sides of a small matrix they beat blocked kernels.
-    const double* l = dense_l_.data();
-    const int n = n_;
-    for (int c = 0; c < ncols; ++c) {
-      const double* bc = b + static_cast<std::ptrdiff_t>(c) * n;
-      double* xc = x + static_cast<std::ptrdiff_t>(c) * n;
-      for (int i = 0; i < n; ++i) {  // L y = b
-        double v = bc[i];
-        for (int j = 0; j < i; ++j) v -= l[i + j * n] * xc[j];
-        xc[i] = v / l[i + i * n];
-      }
-      for (int i = n - 1; i >= 0; --i) {  // Lᵀ x = y
-        double v = xc[i];
-        for (int j = i + 1; j < n; ++j) v -= l[j + i * n] * xc[j];
-        xc[i] = v / l[i + i * n];
-      }
+    // x = A⁻¹ b with the inverse formed at factorization: for a matrix this small a product
+    // beats substitutions, whose chains of dependent operations leave the FPU idle.
+    const Eigen::Map<const Eigen::MatrixXd> bm(b, n_, ncols);
+    Eigen::Map<Eigen::MatrixXd> xm(x, n_, ncols);
+    if (x == b) {
+      dense_work_.resize(static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));  // keeps its capacity
+      Eigen::Map<Eigen::MatrixXd> work(dense_work_.data(), n_, ncols);
+      work.noalias() = dense_inverse_ * bm;
+      xm = work;
+    } else {
+      xm.noalias() = dense_inverse_ * bm;
     }
     return;
   }

@@ -6,10 +6,12 @@
 // refactorization only). A non-positive-definite matrix is a recoverable status
 // (FactorStatus::not_positive_definite, with the failing column), never an exception; a fatal
 // CHOLMOD failure (out of memory, invalid input) throws SolverError. CHOLMOD prints nothing.
-// The factor is never turned into an explicit inverse.
+// A sparse factor is never turned into an explicit inverse.
 //
 // Matrices of at most kDenseLimit rows are factored densely instead (same interface and
-// statuses): CHOLMOD's fixed cost per call dominates there (the M37 model's K22 is 8 x 8).
+// statuses): CHOLMOD's fixed cost per call dominates there (the M37 model's K22 is 8 x 8). Their
+// solves multiply by the inverse formed from the dense factor: at this size a product is several
+// times faster than two substitutions, and its forward error is of the same order, cond(A) eps.
 //
 // Not thread-safe: solve() reuses workspace owned by the object.
 #pragma once
@@ -17,6 +19,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -92,7 +95,9 @@ class SparseCholesky {
   int n_ = 0;
   bool factorized_ = false;
   bool dense_ = false;
-  Eigen::MatrixXd dense_l_;  // dense path: L (lower triangle) of A = L Lᵀ
+  Eigen::MatrixXd dense_l_;        // dense path: L (lower triangle) of A = L Lᵀ
+  Eigen::MatrixXd dense_inverse_;  // and A⁻¹, which the solves apply
+  std::vector<double> dense_work_; // solve scratch for x == b
 };
 
 }  // namespace dropgrid

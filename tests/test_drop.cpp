@@ -128,6 +128,29 @@ TEST(M37, AllIntegratorsAgree) {
   }
 }
 
+TEST(M37, PeaksAreFoundInsideLongSteps) {
+  // At rtol 1e-5 Dormand-Prince steps about 0.11 ms, so omega h ~ 0.5 for the 700 Hz mode of the
+  // cantilevered M5 and M6: samples at step ends and midpoints alone miss a peak between them by
+  // up to (omega h)² / 32 ~ 0.8 % of its amplitude (measured: 0.3 % on M5 before the peaks were
+  // taken from the parabola through the three samples, whose error is O((omega h)³)). Peak g of
+  // every mass must stay within 1e-3 of the run at the default rtol 1e-8.
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  l.model.analysis.integrator = Integrator::erk;
+  l.model.analysis.t_end = 0.06;  // the rebound, where M5 rings hardest
+  auto run = [&](double rtol) {
+    l.model.analysis.rtol = rtol;
+    StructuralSystem s(l.model);
+    DropProblem p(s);
+    return simulate(p, {});
+  };
+  const DropResult ref = run(1e-8), r = run(1e-5);
+  ASSERT_TRUE(ref.complete && r.complete) << ref.failure << r.failure;
+  EXPECT_LT(r.stats.steps, ref.stats.steps / 2) << "the coarse run must take much longer steps";
+  for (std::size_t n = 0; n < ref.nodes.size(); ++n)
+    EXPECT_NEAR(r.nodes[n].peak_accel_g, ref.nodes[n].peak_accel_g, 1e-3 * std::abs(ref.nodes[n].peak_accel_g))
+        << "node " << ref.nodes[n].node_id;
+}
+
 TEST(M37, StopsLikeARigidBodyOfItsWeight) {
   // The pads carry 12 x each free body's weight (report section 3): a rigid body would stop at
   // a = (sum F / W - 1) g after v0 / a. The flexible model's pads stop within 1.5 % of that.

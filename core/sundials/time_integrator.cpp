@@ -12,6 +12,7 @@
 #include <exception>
 
 #include "core/error.hpp"
+#include "core/sundials/vector_kernels.hpp"
 
 namespace dropgrid {
 
@@ -162,6 +163,12 @@ struct TimeIntegrator::Impl {
         check(ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
         check(ERKStepSStolerances(mem, options.rtol, options.atol), "ERKStepSStolerances");
       }
+      // Cubic Hermite dense output (y and y' at both ends of the step). ARKODE's default degree
+      // 5 costs two extra right-hand sides in every step where dense output or root-finding
+      // looks inside (measured on M37: 10.6 instead of 6.3 per step); the cubic's error,
+      // about (h omega)^4 / 384 of the fastest mode's amplitude, is below that of sampling
+      // peaks at three points per step.
+      check(ERKStepSetInterpolantDegree(mem, 3), "ERKStepSetInterpolantDegree");
       if (nroots > 0) {
         check(ERKStepRootInit(mem, nroots, roots), "ERKStepRootInit");
         ERKStepSetRootDirection(mem, directions.data());
@@ -193,6 +200,8 @@ TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& optio
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw SolverError("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(system.size(), impl_->ctx);
   impl_->dky = N_VNew_Serial(system.size(), impl_->ctx);
+  install_vector_kernels(impl_->y);  // SUNDIALS's clones of y inherit them
+  install_vector_kernels(impl_->dky);
   std::memcpy(N_VGetArrayPointer_Serial(impl_->y), y0.data(), sizeof(double) * static_cast<std::size_t>(system.size()));
   impl_->create(t0);
 }

@@ -5,8 +5,11 @@
 //   bdf    CVODE BDF, Newton iteration; its linear solver is a matrix-embedded SUNLinearSolver
 //          that calls OdeSystem::newton_setup / newton_solve (CHOLMOD in DropProblem).
 //   adams  CVODE Adams-Moulton with the same Newton solver.
-//   erk    ARKODE ERKStep, adaptive, Dormand-Prince 5(4).
+//   erk    ARKODE ERKStep, adaptive, Dormand-Prince 5(4), cubic Hermite dense output.
 //   rk4    ARKODE ERKStep with the classical Runge-Kutta table and a fixed step h.
+//
+// The state vector carries dropgrid's vector kernels (core/sundials/vector_kernels.hpp): the
+// Debian build of SUNDIALS's own serial kernels is unoptimised.
 //
 // Exceptions thrown by the OdeSystem never cross into C: the callbacks store them, return
 // SUNDIALS's failure code, and step() rethrows them.
