@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace dropgrid::app {
 
@@ -26,8 +27,31 @@ struct RunArgs {
   std::string out;
   std::string ordering = "amd";
   bool quiet = false;
+  bool vtk = false;    // ParaView series in out/vtk
+  long vtk_every = 1;  // every n-th history row goes into the series
 };
 
 int run_drop(const RunArgs& args);
+
+}  // namespace dropgrid::app
+
+namespace dropgrid::app {
+
+struct PlotArgs {
+  std::vector<std::string> runs;  // run folders
+  std::vector<int> nodes;
+  std::string quantity = "a";
+  std::string out;  // default: FIRST_RUN/plot_<quantity>.png
+};
+
+int run_plot(const PlotArgs& args);
+
+struct ReportArgs {
+  std::string run;
+  std::string out;  // default: RUN/report.html
+  double limit_g = 0;  // 0: no limit
+};
+
+int run_report(const ReportArgs& args);
 
 }  // namespace dropgrid::app

@@ -35,6 +35,26 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--ordering", run.ordering, "fill-reducing ordering of CHOLMOD: amd (default), metis, nesdis or auto")
       ->check(CLI::IsMember({"auto", "amd", "metis", "nesdis"}));
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing but errors");
+  run_cmd->add_flag("--vtk", run.vtk, "also write a ParaView time series (binary VTK XML) to OUT/vtk/drop.pvd");
+  run_cmd->add_option("--vtk-every", run.vtk_every, "put every N-th history row into the ParaView series (default 1)")
+      ->check(CLI::PositiveNumber);
+
+  app::PlotArgs plot;
+  CLI::App* plot_cmd = cli.add_subcommand("plot", "plot histories of one run, or overlay several runs (gnuplot; PNG or SVG)");
+  plot_cmd->add_option("runs", plot.runs, "run folders (the --out of dropgrid run); several are overlaid")->required();
+  plot_cmd->add_option("--nodes", plot.nodes, "node ids (pads' nodes for force and crush), comma-separated; "
+                                              "default: the first 10 of the history")
+      ->delimiter(',');
+  plot_cmd->add_option("--quantity", plot.quantity, "w (displacement), v (velocity), a (acceleration in g, default), "
+                                                    "force or crush (pads)");
+  plot_cmd->add_option("-o,--output", plot.out, "picture file, .png or .svg (default: RUN/plot_QUANTITY.png)");
+
+  app::ReportArgs report;
+  CLI::App* report_cmd = cli.add_subcommand("report", "one self-contained HTML page of a run: tables, plots, energy, warnings");
+  report_cmd->add_option("run", report.run, "run folder (the --out of dropgrid run)")->required();
+  report_cmd->add_option("-o,--output", report.out, "HTML file (default: RUN/report.html)");
+  report_cmd->add_option("--limit-g", report.limit_g, "warn where a node's peak acceleration exceeds this many g")
+      ->check(CLI::PositiveNumber);
 
   try {
     cli.parse(argc, argv);
@@ -45,6 +65,8 @@ int main(int argc, char** argv) {
   try {
     if (*modes_cmd) return app::run_modes(modes);
     if (*run_cmd) return app::run_drop(run);
+    if (*plot_cmd) return app::run_plot(plot);
+    if (*report_cmd) return app::run_report(report);
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
     return 1;

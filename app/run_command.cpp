@@ -11,6 +11,7 @@
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
 #include "io/results_writer.hpp"
+#include "io/vtk_series_writer.hpp"
 
 namespace dropgrid::app {
 namespace {
@@ -98,6 +99,12 @@ int run_drop(const RunArgs& args) {
   DropObserver observer;
   observer.row = [&](double t, const std::vector<double>& row) { history.row(t, row); };
   observer.event = [&](const PadEvent& e) { events.push_back(e); };
+  std::optional<VtkSeriesWriter> vtk;
+  if (args.vtk) {
+    vtk.emplace(args.out, *system);
+    observer.snapshot = [&](const Snapshot& s) { vtk->write(s); };
+    observer.snapshot_every = args.vtk_every;
+  }
   std::optional<ProgressBar> progress;
   if (!args.quiet) {
     progress.emplace(model.analysis.t_end);
@@ -108,7 +115,11 @@ int run_drop(const RunArgs& args) {
   history.finish();
   write_events_csv(args.out, events);
   write_summary_json(args.out, *system, result);
-  if (!args.quiet) print_summary(model, *system, result, args.out);
+  if (vtk) vtk->finish();
+  if (!args.quiet) {
+    print_summary(model, *system, result, args.out);
+    if (vtk) std::printf("wrote %s/vtk/drop.pvd: %zu frames, %.3g MiB\n", args.out.c_str(), vtk->frames(), vtk->bytes_written() / 1048576.0);
+  }
   if (!result.complete) {
     std::fprintf(stderr, "dropgrid: solver failure %s (results up to there are written, summary marked incomplete)\n",
                  result.failure.c_str());

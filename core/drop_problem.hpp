@@ -73,6 +73,8 @@ class DropProblem final : public OdeSystem {
   /// Every active DOF's displacement, velocity and acceleration at (y, y'). The reference stays
   /// valid until the next call.
   const Kinematics& kinematics(const double* y, const double* ydot);
+  /// The result of the last kinematics() call.
+  const Kinematics& last_kinematics() const { return kinematics_; }
 
   const std::vector<CushionPad>& pads() const { return pads_; }
   /// Equation number of pad p's node w.

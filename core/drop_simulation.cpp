@@ -37,6 +37,14 @@ class Tracker {
       members_.push_back({model_.nodes[static_cast<std::size_t>(m.a)].id, model_.nodes[static_cast<std::size_t>(m.b)].id, 0, 0});
     const ElementList& els = p_.system().elements();
     for (std::size_t i = 0; i < model_.members.size(); ++i) member_elements_.push_back(static_cast<const GridMember*>(els[i].get()));
+    end_forces_.resize(members_.size());
+    pad_force_.assign(pads_.size(), 0.0);
+    pad_crush_.assign(pads_.size(), 0.0);
+  }
+
+  // The structure at the last full sample that made a history row.
+  Snapshot snapshot(double t, long row) const {
+    return {t, row, p_.last_kinematics(), end_forces_, pad_force_, pad_crush_};
   }
 
   // Full sample: output nodes, pads and members at (y, ydot); optionally a history row.
@@ -49,7 +57,9 @@ class Tracker {
       const double crush = pad.crush(w);
       pads_[i].max_crush = std::max(pads_[i].max_crush, crush);
       if (row) {
-        row->push_back(p_.pad_force(static_cast<int>(i), w));
+        pad_force_[i] = p_.pad_force(static_cast<int>(i), w);
+        pad_crush_[i] = crush;
+        row->push_back(pad_force_[i]);
         row->push_back(crush);
       }
     }
@@ -62,6 +72,7 @@ class Tracker {
         ue(j) = eq >= 0 ? k.u(eq) : 0.0;
       }
       const MemberEndForces f = m.end_forces(ue);
+      end_forces_[i] = f;
       members_[i].max_moment = std::max(members_[i].max_moment, f.max_abs_moment());
       members_[i].max_torque = std::max(members_[i].max_torque, f.max_abs_torque());
     }
@@ -93,6 +104,8 @@ class Tracker {
   std::vector<PadSummary> pads_;
   std::vector<MemberPeaks> members_;
   Vector last_u_;
+  std::vector<MemberEndForces> end_forces_;  // at the last sample
+  std::vector<double> pad_force_, pad_crush_;  // at the last history row
 
  private:
   // Extreme value of the parabola through (-1, f0), (0, fm), (1, f1) on [-1, 1]; fm when its
@@ -164,10 +177,14 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   const int n = problem.size();
   Vector ydot(n), ys(n), yds(n), y0(n), yd0(n);
   std::vector<double> row;
+  long row_index = 0;
   auto emit = [&](double t, const double* yy, const double* yd) {
     row.clear();
     track.sample(yy, yd, &row);
     if (observer.row) observer.row(t, row);
+    if (observer.snapshot && row_index % std::max(1L, observer.snapshot_every) == 0)
+      observer.snapshot(track.snapshot(t, row_index));
+    ++row_index;
   };
 
   const double interval = an.output_interval;

@@ -14,6 +14,7 @@
 
 #include "core/drop_problem.hpp"
 #include "core/sundials/time_integrator.hpp"
+#include "elements/grid_member.hpp"
 
 namespace dropgrid {
 
@@ -52,11 +53,24 @@ struct DropResult {
   EnergySummary energy;
 };
 
+/// The whole structure at one history row, for field output (e.g. a ParaView series). The
+/// references are valid during the callback only.
+struct Snapshot {
+  double t = 0;
+  long row = 0;                   // index of the history row, 0 at t = 0
+  const Kinematics& kinematics;   // every active DOF, DofMap numbering
+  const std::vector<MemberEndForces>& members;  // model order
+  const std::vector<double>& pad_force;         // model order
+  const std::vector<double>& pad_crush;
+};
+
 /// Receives the run as it goes (history rows and events), e.g. to stream them to files.
 struct DropObserver {
   std::function<void(double t, const std::vector<double>& row)> row;  // values in history_columns order
   std::function<void(const PadEvent&)> event;
   std::function<void(double t)> step;  // after every integrator step (e.g. a progress bar)
+  std::function<void(const Snapshot&)> snapshot;  // at history rows k with k % snapshot_every == 0
+  long snapshot_every = 1;
 };
 
 /// Column names of a history row after `t`: w_, v_, a_ per output node, then per pad

@@ -75,6 +75,12 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   s["name"] = m.name;
   s["units"] = unit_system_name(m.units);
   s["integrator"] = integrator_name(m.analysis.integrator);
+  s["gravity"] = m.gravity;
+  s["model"] = {{"nodes", m.nodes.size()},         {"members", m.members.size()},
+                {"masses", m.masses.size()},       {"cushions", m.cushions.size()},
+                {"impact_velocity", m.drop.velocity}, {"t_end", m.analysis.t_end},
+                {"output_interval", m.analysis.output_interval}, {"rtol", m.analysis.rtol},
+                {"cushion_law", cushion_law_name(m.analysis.cushion_law)}};
   s["complete"] = r.complete;
   if (!r.complete) s["failure"] = r.failure;
   s["t_reached"] = r.t_reached;

@@ -12,8 +12,12 @@ packages=(
   libyaml-cpp-dev        # model files
   libspectra-dev         # shift-invert Lanczos eigen-solver
   nlohmann-json3-dev     # JSON result files
+  libcli11-dev           # command-line parsing
+  gnuplot-nox            # dropgrid plot / report draw with it
+  fonts-dejavu-core      # the plots' font
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  chromium python3-vtk9 python3-numpy  # tests: the report renders; the ParaView series reads back
 )
 
 missing=()

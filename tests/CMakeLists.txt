@@ -18,6 +18,7 @@ dropgrid_add_test(test_modes test_modes.cpp)
 dropgrid_add_test(test_vector_kernels test_vector_kernels.cpp)
 
 dropgrid_add_test(test_model_reader test_model_reader.cpp)
+dropgrid_add_test(test_results_io test_results_io.cpp)
 
 # Command-line behaviour: exit status, one-line errors, nothing written on failure.
 function(dropgrid_cli_test name)
@@ -65,3 +66,64 @@ dropgrid_add_test(test_drop test_drop.cpp)
 dropgrid_cli_test(solver_failure STATUS 1 FILE out/summary.json
   OUTPUT "solver failure at t = 0.010000 s: the run needs more than analysis.max_steps = 1000"
   ARGS run ${cli_dir}/solver_failure.yaml --out out)
+
+# --- Result files read back: ParaView series, plots, report (issue 5) -------------------------
+# They need gnuplot, Chromium and a Python with VTK and numpy (Debian's python3-vtk9, installed
+# for Debian's own interpreter, which a Python on PATH, e.g. a pyenv one, may hide).
+find_program(DROPGRID_GNUPLOT gnuplot)
+find_program(DROPGRID_CHROMIUM NAMES chromium chromium-browser)
+find_program(DROPGRID_PYTHON_ON_PATH python3)
+set(DROPGRID_VTK_PYTHON "")
+foreach(py IN ITEMS "${DROPGRID_PYTHON_ON_PATH}" /usr/bin/python3)  # the second: Debian's interpreter
+  if(py AND NOT DROPGRID_VTK_PYTHON)
+    execute_process(COMMAND ${py} -c "import vtk, numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(DROPGRID_VTK_PYTHON ${py})
+    endif()
+  endif()
+endforeach()
+if(NOT DROPGRID_GNUPLOT OR NOT DROPGRID_CHROMIUM OR NOT DROPGRID_VTK_PYTHON)
+  message(FATAL_ERROR "the result-file tests need gnuplot, chromium and python3 with VTK: install gnuplot-nox "
+                      "chromium python3-vtk9 python3-numpy (scripts/setup.sh does), or configure with "
+                      "-DDROPGRID_BUILD_TESTS=OFF")
+endif()
+
+set(results_dir ${CMAKE_CURRENT_BINARY_DIR}/results)
+set(results_src ${CMAKE_CURRENT_SOURCE_DIR}/results)
+foreach(model m37 m37_with_m7)
+  add_test(NAME results.run_${model}
+           COMMAND dropgrid run ${PROJECT_SOURCE_DIR}/examples/m37/${model}.yaml --out ${results_dir}/${model} -q)
+  set_tests_properties(results.run_${model} PROPERTIES FIXTURES_SETUP run_${model} LABELS results)
+endforeach()
+add_test(NAME results.vtk_series
+         COMMAND ${DROPGRID_VTK_PYTHON} ${results_src}/check_vtk_series.py $<TARGET_FILE:dropgrid>
+                 ${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml ${results_dir}/vtk)
+add_test(NAME results.plots
+         COMMAND ${DROPGRID_VTK_PYTHON} ${results_src}/check_plots.py $<TARGET_FILE:dropgrid>
+                 ${results_dir}/m37 ${results_dir}/m37_with_m7 ${results_dir}/plots)
+add_test(NAME results.report
+         COMMAND ${DROPGRID_VTK_PYTHON} ${results_src}/check_report.py $<TARGET_FILE:dropgrid> ${DROPGRID_CHROMIUM}
+                 ${results_dir}/m37 ${results_dir}/report ${PROJECT_BINARY_DIR}/artifacts/report.png)
+set_tests_properties(results.vtk_series results.plots results.report PROPERTIES LABELS results)
+set_tests_properties(results.plots PROPERTIES FIXTURES_REQUIRED "run_m37;run_m37_with_m7")
+set_tests_properties(results.report PROPERTIES FIXTURES_REQUIRED run_m37)
+
+# Bad input to plot and report: one line, non-zero exit, nothing written.
+dropgrid_cli_test(plot_no_history STATUS 1 LINES 1 ABSENT plot_a.png
+  OUTPUT "history\\.csv: no such file" ARGS plot .)
+dropgrid_cli_test(plot_unknown_node STATUS 1 LINES 1 ABSENT out.png
+  OUTPUT "m37/history\\.csv: node 99 is not in the history \\(output nodes: 1, 5, 2, 6, 13, 14\\)"
+  ARGS plot ${results_dir}/m37 --nodes 1,99 -o out.png)
+dropgrid_cli_test(plot_unknown_pad STATUS 1 LINES 1 ABSENT out.png
+  OUTPUT "m37/history\\.csv: no pad on node 2 \\(pads: 1, 3, 4, 13, 14\\)"
+  ARGS plot ${results_dir}/m37 --quantity crush --nodes 2 -o out.png)
+dropgrid_cli_test(plot_unknown_quantity STATUS 1 LINES 1 ABSENT out.png
+  OUTPUT "--quantity: unknown quantity 'jerk' \\(expected w, v, a, force or crush\\)"
+  ARGS plot ${results_dir}/m37 --quantity jerk -o out.png)
+dropgrid_cli_test(plot_bad_format STATUS 1 LINES 1 ABSENT out.pdf
+  OUTPUT "out\\.pdf: unknown picture format '\\.pdf' \\(use \\.png or \\.svg\\)"
+  ARGS plot ${results_dir}/m37 -o out.pdf)
+dropgrid_cli_test(report_no_history STATUS 1 LINES 1 ABSENT report.html
+  OUTPUT "history\\.csv: no such file" ARGS report . -o report.html)
+set_tests_properties(cli.plot_unknown_node cli.plot_unknown_pad cli.plot_unknown_quantity cli.plot_bad_format
+                     PROPERTIES FIXTURES_REQUIRED run_m37)

@@ -1,0 +1,23 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.hpp"
+#include "io/history_plot.hpp"
+
+namespace dropgrid::app {
+
+int run_plot(const PlotArgs& args) {
+  const PlotQuantity q = parse_plot_quantity(args.quantity);
+  std::vector<RunFolder> runs;
+  for (const std::string& dir : args.runs) runs.push_back(read_run_folder(dir));
+  const Chart chart = history_chart(runs, q, args.nodes);
+  const std::string out =
+      args.out.empty() ? (std::filesystem::path(args.runs.front()) / (std::string("plot_") + plot_quantity_name(q) + ".png")).string()
+                       : args.out;
+  chart_format_of(out);  // a bad extension is an error before anything runs
+  render_chart(chart, out);
+  std::printf("wrote %s (%zu lines)\n", out.c_str(), chart.series.size());
+  return 0;
+}
+
+}  // namespace dropgrid::app

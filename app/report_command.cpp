@@ -1,0 +1,79 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/history_plot.hpp"
+#include "io/html_report.hpp"
+#include "io/input_error.hpp"
+
+namespace dropgrid::app {
+namespace fs = std::filesystem;
+namespace {
+
+// A private scratch folder for the plots, removed when done.
+class ScratchDir {
+ public:
+  ScratchDir() : path_(fs::temp_directory_path() / ("dropgrid-report-" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int run_report(const ReportArgs& args) {
+  const RunFolder run = read_run_folder(args.run);
+  const std::string out = args.out.empty() ? (fs::path(args.run) / "report.html").string() : args.out;
+  ReportOptions options;
+  options.limit_g = args.limit_g;
+
+  ScratchDir scratch;
+  std::vector<ReportPlot> plots;
+  auto add = [&](PlotQuantity q, const std::string& caption) {
+    Chart chart = history_chart({run}, q, {});
+    chart.width = 960;
+    chart.height = 480;
+    const fs::path file = scratch.path() / (std::string(plot_quantity_name(q)) + ".svg");
+    render_chart(chart, file.string());
+    plots.push_back({caption, read_text(file)});
+  };
+  const std::size_t nodes = run.output_nodes().size(), pads = run.pad_nodes().size();
+  auto which = [](std::size_t n, const char* what) {
+    return n > kDefaultPlotLines ? "the first " + std::to_string(kDefaultPlotLines) + " of " + std::to_string(n) + " " + what
+                                 : std::string("the ") + what;
+  };
+  if (nodes > 0) {
+    add(PlotQuantity::a, "Vertical acceleration in g of " + which(nodes, "output nodes") + " (a body in free fall reads -1).");
+    add(PlotQuantity::w, "Vertical displacement since impact of " + which(nodes, "output nodes") + ".");
+  }
+  if (pads > 0) {
+    add(PlotQuantity::force, "Force of " + which(pads, "pads") + ".");
+    add(PlotQuantity::crush, "Crush (compression) of " + which(pads, "pads") + ".");
+  }
+  write_file_atomically(out, html_report(run, plots, options));
+  const std::vector<std::string> warnings = report_warnings(run, options);
+  std::printf("wrote %s (%zu plots, %zu warnings)\n", out.c_str(), plots.size(), warnings.size());
+  for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace dropgrid::app

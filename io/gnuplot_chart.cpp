@@ -1,0 +1,95 @@
+#include "io/gnuplot_chart.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "io/input_error.hpp"
+
+namespace dropgrid {
+namespace fs = std::filesystem;
+namespace {
+
+// A gnuplot single-quoted string (a quote inside is written twice).
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q += '\'';
+    q += c;
+  }
+  return q + "'";
+}
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::istringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+ChartFormat chart_format_of(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".png") return ChartFormat::png;
+  if (ext == ".svg") return ChartFormat::svg;
+  throw InputError(path + ": unknown picture format '" + ext + "' (use .png or .svg)");
+}
+
+std::string gnuplot_script(const Chart& chart, ChartFormat format, const std::string& output) {
+  std::ostringstream s;
+  s.precision(17);
+  const std::string size = std::to_string(chart.width) + "," + std::to_string(chart.height);
+  if (format == ChartFormat::png)
+    s << "set terminal pngcairo size " << size << " noenhanced font 'DejaVu Sans,11' linewidth 1.5\n";
+  else
+    s << "set terminal svg size " << size << " noenhanced font 'DejaVu Sans,11' linewidth 1.5 background 'white'\n";
+  s << "set output " << quoted(output) << "\n"
+    << "set datafile separator ','\n"
+    << "set title " << quoted(chart.title) << "\n"
+    << "set xlabel " << quoted(chart.x_label) << "\n"
+    << "set ylabel " << quoted(chart.y_label) << "\n"
+    << "set grid\nset key outside right top\nset border 3\nset tics nomirror\n";
+  s << "plot ";
+  for (std::size_t i = 0; i < chart.series.size(); ++i) {
+    const ChartSeries& c = chart.series[i];
+    if (i) s << ", \\\n     ";
+    s << quoted(c.csv_path) << " skip 1 using (column(" << c.x_column + 1 << ")*" << c.x_scale << "):(column("
+      << c.y_column + 1 << ")*" << c.y_scale << "+" << c.y_offset << ") with lines title " << quoted(c.title);
+  }
+  s << "\nset output\n";
+  return s.str();
+}
+
+void render_chart(const Chart& chart, const std::string& output) {
+  const ChartFormat format = chart_format_of(output);
+  if (chart.series.empty()) throw InputError(output + ": nothing to plot");
+  if (!on_path("gnuplot"))
+    throw InputError("gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh installs it)");
+  const std::string partial = output + ".partial";
+  const std::string script = gnuplot_script(chart, format, partial);
+  std::FILE* pipe = ::popen("gnuplot", "w");
+  if (!pipe) throw InputError("cannot start gnuplot");
+  std::fwrite(script.data(), 1, script.size(), pipe);
+  const int status = ::pclose(pipe);
+  std::error_code ec;
+  if (status != 0 || !fs::exists(partial) || fs::file_size(partial, ec) == 0) {
+    fs::remove(partial, ec);
+    throw InputError(output + ": gnuplot could not draw the chart (its message is above)");
+  }
+  fs::rename(partial, output, ec);
+  if (ec) {
+    fs::remove(partial, ec);
+    throw InputError(output + ": cannot write the picture: " + ec.message());
+  }
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,41 @@
+// Line charts of CSV columns drawn by gnuplot (Debian's gnuplot-nox). dropgrid writes a gnuplot
+// script that reads the CSV files directly and runs `gnuplot` on it; the picture goes to a
+// temporary name and is renamed to its target only when gnuplot succeeded.
+//
+// Why gnuplot: a plotting program of long standing, packaged by Debian, with cairo PNG and SVG
+// terminals, driven entirely by a text script (no runtime dependency on Python), fast on the
+// hundred-thousand-row histories of long runs since it reads the CSV itself.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dropgrid {
+
+struct ChartSeries {
+  std::string csv_path;  // a CSV file with one header row
+  int x_column = 0;      // 0-based columns
+  int y_column = 1;
+  double x_scale = 1, y_scale = 1, y_offset = 0;  // plotted: x * x_scale, y * y_scale + y_offset
+  std::string title;
+};
+
+enum class ChartFormat { png, svg };
+
+struct Chart {
+  std::string title, x_label, y_label;
+  std::vector<ChartSeries> series;
+  int width = 1000, height = 560;  // pixels
+};
+
+/// The chart format implied by a file name's extension (.png or .svg); throws InputError naming
+/// the file otherwise.
+ChartFormat chart_format_of(const std::string& path);
+
+/// The gnuplot script that draws `chart` into `output`.
+std::string gnuplot_script(const Chart& chart, ChartFormat format, const std::string& output);
+
+/// Draws the chart into `output` (atomically). Throws InputError when gnuplot is missing or fails.
+void render_chart(const Chart& chart, const std::string& output);
+
+}  // namespace dropgrid

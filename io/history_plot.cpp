@@ -1,0 +1,126 @@
+#include "io/history_plot.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "io/input_error.hpp"
+
+namespace dropgrid {
+namespace {
+
+bool is_pad_quantity(PlotQuantity q) { return q == PlotQuantity::force || q == PlotQuantity::crush; }
+
+std::string column_of(PlotQuantity q, int node) {
+  const std::string id = std::to_string(node);
+  switch (q) {
+    case PlotQuantity::w: return "w_" + id;
+    case PlotQuantity::v: return "v_" + id;
+    case PlotQuantity::a: return "a_" + id;
+    case PlotQuantity::force: return "cushion_force_" + id;
+    case PlotQuantity::crush: return "cushion_crush_" + id;
+  }
+  return id;
+}
+
+std::string label_of(PlotQuantity q, const RunFolder& r) {
+  switch (q) {
+    case PlotQuantity::w: return "displacement w (" + r.length_unit() + ")";
+    case PlotQuantity::v: return "velocity (" + r.length_unit() + "/s)";
+    case PlotQuantity::a: return "acceleration (g)";
+    case PlotQuantity::force: return "pad force (" + r.force_unit() + ")";
+    case PlotQuantity::crush: return "pad crush (" + r.length_unit() + ")";
+  }
+  return "";
+}
+
+std::string title_of(PlotQuantity q) {
+  switch (q) {
+    case PlotQuantity::w: return "displacement";
+    case PlotQuantity::v: return "velocity";
+    case PlotQuantity::a: return "acceleration";
+    case PlotQuantity::force: return "pad force";
+    case PlotQuantity::crush: return "pad crush";
+  }
+  return "";
+}
+
+std::string ids_text(const std::vector<int>& ids) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size() && i < 12; ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+  if (ids.size() > 12) s += ", ...";
+  return s.empty() ? "none" : s;
+}
+
+std::string run_label(const RunFolder& r) {
+  const std::filesystem::path p(r.dir);
+  const std::string name = p.filename().empty() ? p.parent_path().filename().string() : p.filename().string();
+  return name.empty() ? r.dir : name;
+}
+
+}  // namespace
+
+PlotQuantity parse_plot_quantity(const std::string& name) {
+  for (PlotQuantity q : {PlotQuantity::w, PlotQuantity::v, PlotQuantity::a, PlotQuantity::force, PlotQuantity::crush})
+    if (name == plot_quantity_name(q)) return q;
+  throw InputError("--quantity: unknown quantity '" + name + "' (expected w, v, a, force or crush)");
+}
+
+const char* plot_quantity_name(PlotQuantity q) {
+  switch (q) {
+    case PlotQuantity::w: return "w";
+    case PlotQuantity::v: return "v";
+    case PlotQuantity::a: return "a";
+    case PlotQuantity::force: return "force";
+    case PlotQuantity::crush: return "crush";
+  }
+  return "?";
+}
+
+Chart history_chart(const std::vector<RunFolder>& runs, PlotQuantity q, const std::vector<int>& nodes) {
+  if (runs.empty()) throw InputError("no run folder to plot");
+  const RunFolder& first = runs.front();
+  for (const RunFolder& r : runs)
+    if (r.units != first.units)
+      throw InputError(r.dir + "/summary.json: units " + r.units + " differ from " + first.units + " of " + first.dir +
+                       ": runs can only be overlaid in one unit system");
+  std::vector<int> chosen = nodes;
+  if (chosen.empty()) {
+    chosen = is_pad_quantity(q) ? first.pad_nodes() : first.output_nodes();
+    if (chosen.empty())
+      throw InputError(first.history_path + ": the history has no " + (is_pad_quantity(q) ? "pads" : "output nodes"));
+    if (chosen.size() > kDefaultPlotLines) chosen.resize(kDefaultPlotLines);
+  }
+  Chart chart;
+  chart.x_label = "time (ms)";
+  chart.y_label = label_of(q, first);
+  chart.title = title_of(q);
+  if (runs.size() == 1) {
+    if (!first.name.empty()) chart.title = first.name + ": " + chart.title;
+  } else {
+    std::string names;
+    for (const RunFolder& r : runs) names += (names.empty() ? "" : " vs ") + run_label(r);
+    chart.title += ": " + names;
+  }
+  for (const RunFolder& r : runs) {
+    const std::vector<int> available = is_pad_quantity(q) ? r.pad_nodes() : r.output_nodes();
+    for (int node : chosen) {
+      const int col = r.column(column_of(q, node));
+      if (col < 0)
+        throw InputError(r.history_path + ": " + (is_pad_quantity(q) ? "no pad on node " : "node ") + std::to_string(node) +
+                         (is_pad_quantity(q) ? "" : " is not in the history") + " (" +
+                         (is_pad_quantity(q) ? "pads: " : "output nodes: ") + ids_text(available) + ")");
+      ChartSeries s;
+      s.csv_path = r.history_path;
+      s.x_column = 0;
+      s.y_column = col;
+      s.x_scale = 1000.0;
+      s.y_scale = q == PlotQuantity::a ? 1.0 / r.gravity : 1.0;
+      s.title = (is_pad_quantity(q) ? "pad " : "node ") + std::to_string(node);
+      if (runs.size() > 1) s.title = run_label(r) + ": " + s.title;
+      chart.series.push_back(s);
+    }
+  }
+  return chart;
+}
+
+}  // namespace dropgrid

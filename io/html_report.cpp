@@ -1,0 +1,204 @@
+#include "io/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace dropgrid {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(double v, int digits = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+// A table with a header row; `rows` already escaped.
+std::string table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+                  const std::string& note = "") {
+  std::string t = header.empty() ? "<table class=\"facts\">\n" : "<table>\n<tr>";
+  for (const std::string& h : header) t += "<th>" + h + "</th>";
+  if (!header.empty()) t += "</tr>\n";
+  for (const auto& r : rows) {
+    t += "<tr>";
+    for (const std::string& c : r) t += "<td>" + c + "</td>";
+    t += "</tr>\n";
+  }
+  t += "</table>\n";
+  if (!note.empty()) t += "<p class=\"note\">" + note + "</p>\n";
+  return t;
+}
+
+std::string strip_prolog(const std::string& svg) {
+  const std::size_t p = svg.find("<svg");
+  return p == std::string::npos ? std::string() : svg.substr(p);
+}
+
+const char* kStyle = R"(body{font-family:"DejaVu Sans",Arial,sans-serif;margin:2em auto;max-width:1100px;color:#222}
+h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
+table{border-collapse:collapse;margin:.5em 0}th,td{border:1px solid #bbb;padding:.25em .7em;text-align:right}
+th{background:#eef2f7}td:first-child,th:first-child{text-align:left}
+.facts td{text-align:left}.facts td:first-child{background:#eef2f7}.warn{background:#fff4e5;border:1px solid #f0a020;padding:.6em 1em}
+.ok{background:#eef9ee;border:1px solid #6b6;padding:.6em 1em}.note{color:#666;font-size:.9em}
+figure{margin:1em 0}figcaption{color:#444;font-size:.95em}svg{max-width:100%;height:auto})";
+
+}  // namespace
+
+std::vector<std::string> report_warnings(const RunFolder& run, const ReportOptions& o) {
+  std::vector<std::string> w;
+  const DropResult& r = run.result;
+  if (!r.complete) w.push_back("The run did not complete: " + r.failure + ".");
+  for (const PadSummary& p : r.pads)
+    if (p.bottomed) w.push_back("The pad on node " + std::to_string(p.node_id) + " bottomed (crushed to its densification strain).");
+  if (r.energy.balance_error > o.energy_warning)
+    w.push_back("The energy balance error is " + num(r.energy.balance_error, 3) + ", above " + num(o.energy_warning, 3) +
+                ": tighten analysis.rtol.");
+  if (o.limit_g > 0)
+    for (const NodePeaks& n : r.nodes)
+      if (n.peak_accel_g > o.limit_g)
+        w.push_back("Node " + std::to_string(n.node_id) + " reaches " + num(n.peak_accel_g) + " g, above the limit of " +
+                    num(o.limit_g) + " g.");
+  std::size_t not_stopped = 0;
+  for (const PadSummary& p : r.pads)
+    if (!p.stop_time && p.max_crush > 0) ++not_stopped;
+  if (not_stopped > 0)
+    w.push_back(std::to_string(not_stopped) + " pad(s) in contact never stopped the downward motion before the run ended.");
+  return w;
+}
+
+std::string html_report(const RunFolder& run, const std::vector<ReportPlot>& plots, const ReportOptions& o) {
+  const DropResult& r = run.result;
+  const std::string L = run.length_unit(), F = run.force_unit();
+  std::ostringstream h;
+  const std::string title = run.name.empty() ? "dropgrid run" : run.name;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
+    << " - dropgrid report</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+  h << "<h1>" << escape(title) << "</h1>\n<p class=\"note\">dropgrid drop report of " << escape(run.dir) << "</p>\n";
+
+  // Facts.
+  std::vector<std::vector<std::string>> facts = {
+      {"units", escape(run.units) + " (length " + L + ", force " + F + ", g = " + num(run.gravity, 6) + ")"},
+      {"degrees of freedom", std::to_string(run.dofs_active) + " active: " + std::to_string(run.dofs_mass) + " with mass, " +
+                                 std::to_string(run.dofs_condensed) + " condensed"},
+      {"integrator", escape(run.integrator) + (run.rtol > 0 ? ", rtol " + num(run.rtol, 3) : "")},
+      {"result", r.complete ? "complete" : "incomplete: " + escape(r.failure)},
+      {"steps", std::to_string(r.stats.steps) + " steps, " + std::to_string(r.stats.rhs_evals) + " right-hand sides, " +
+                    std::to_string(r.events_count) + " events, " + num(r.wall_time_s, 3) + " s"}};
+  if (run.model_nodes > 0) {
+    facts.insert(facts.begin(), {"model", std::to_string(run.model_nodes) + " nodes, " + std::to_string(run.model_members) +
+                                              " members, " + std::to_string(run.model_masses) + " masses, " +
+                                              std::to_string(run.model_cushions) + " pads" +
+                                              (run.cushion_law.empty() ? "" : " (law " + escape(run.cushion_law) + ")")});
+    const double v = std::abs(run.impact_velocity);
+    facts.push_back({"impact", num(v) + " " + L + "/s (a free fall of " + num(v * v / (2 * run.gravity)) + " " + L +
+                                   "), simulated for " + num(run.t_end * 1e3) + " ms"});
+  }
+  h << "<h2>Model and run</h2>\n" << table({}, facts);
+
+  // Warnings.
+  const std::vector<std::string> warnings = report_warnings(run, o);
+  h << "<h2>Warnings</h2>\n";
+  if (warnings.empty()) {
+    h << "<div class=\"ok\">None: the run completed, no pad bottomed, the energy balance closes to "
+      << num(r.energy.balance_error, 2) << (o.limit_g > 0 ? ", every peak is below " + num(o.limit_g) + " g" : "") << ".</div>\n";
+  } else {
+    h << "<div class=\"warn\"><ul>\n";
+    for (const std::string& w : warnings) h << "<li>" << escape(w) << "</li>\n";
+    h << "</ul></div>\n";
+  }
+
+  // Plots.
+  if (!plots.empty()) {
+    h << "<h2>Histories</h2>\n";
+    for (const ReportPlot& p : plots)
+      h << "<figure>\n" << strip_prolog(p.svg) << "\n<figcaption>" << escape(p.caption) << "</figcaption>\n</figure>\n";
+  }
+
+  // Nodes, largest peak first.
+  std::vector<NodePeaks> nodes = r.nodes;
+  std::stable_sort(nodes.begin(), nodes.end(), [](const NodePeaks& a, const NodePeaks& b) { return a.peak_accel_g > b.peak_accel_g; });
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < nodes.size() && i < o.max_table_rows; ++i)
+    rows.push_back({std::to_string(nodes[i].node_id), num(nodes[i].peak_accel_g), num(nodes[i].min_accel_g), num(nodes[i].min_w),
+                    num(nodes[i].max_w)});
+  h << "<h2>Output nodes</h2>\n"
+    << table({"node", "peak g", "min g", "min w (" + L + ")", "max w (" + L + ")"}, rows,
+             nodes.size() > o.max_table_rows ? "The " + std::to_string(o.max_table_rows) + " largest peaks of " +
+                                                   std::to_string(nodes.size()) + " nodes; summary.json has them all."
+                                             : "");
+
+  if (!r.pads.empty()) {
+    std::vector<PadSummary> pads = r.pads;
+    std::stable_sort(pads.begin(), pads.end(), [](const PadSummary& a, const PadSummary& b) { return a.max_crush > b.max_crush; });
+    rows.clear();
+    for (std::size_t i = 0; i < pads.size() && i < o.max_table_rows; ++i)
+      rows.push_back({std::to_string(pads[i].node_id), num(pads[i].max_crush),
+                      pads[i].stop_time ? num(*pads[i].stop_time * 1e3) : "-", pads[i].bottomed ? "yes" : "no",
+                      num(pads[i].energy)});
+    h << "<h2>Cushions</h2>\n"
+      << table({"pad node", "max crush (" + L + ")", "stop time (ms)", "bottomed", "energy (" + F + "&middot;" + L + ")"}, rows,
+               pads.size() > o.max_table_rows ? "The " + std::to_string(o.max_table_rows) + " largest strokes of " +
+                                                    std::to_string(pads.size()) + " pads."
+                                              : "");
+  }
+
+  if (!r.members.empty()) {
+    std::vector<MemberPeaks> members = r.members;
+    std::stable_sort(members.begin(), members.end(), [](const MemberPeaks& a, const MemberPeaks& b) { return a.max_moment > b.max_moment; });
+    const std::size_t shown = std::min<std::size_t>(members.size(), 20);
+    rows.clear();
+    for (std::size_t i = 0; i < shown; ++i)
+      rows.push_back({std::to_string(members[i].a_id) + " &ndash; " + std::to_string(members[i].b_id), num(members[i].max_moment),
+                      num(members[i].max_torque)});
+    h << "<h2>Members</h2>\n"
+      << table({"member", "max bending moment (" + F + "&middot;" + L + ")", "max torque (" + F + "&middot;" + L + ")"}, rows,
+               members.size() > shown ? "The " + std::to_string(shown) + " largest moments of " + std::to_string(members.size()) +
+                                            " members."
+                                      : "");
+  }
+
+  const EnergySummary& e = r.energy;
+  h << "<h2>Energy balance</h2>\n"
+    << table({"term", "energy (" + F + "&middot;" + L + ")"},
+             {{"kinetic energy at impact", num(e.initial, 6)},
+              {"+ work of gravity and loads", num(e.external_work, 6)},
+              {"&minus; kinetic energy at the end", num(e.kinetic, 6)},
+              {"&minus; strain energy at the end", num(e.strain, 6)},
+              {"&minus; work done on the cushions", num(e.cushion, 6)},
+              {"&minus; energy dissipated by damping", num(e.damping, 6)},
+              {"relative balance error", num(e.balance_error, 3)}});
+
+  if (!run.events.empty()) {
+    std::map<std::string, int> kinds;
+    for (const EventRecord& ev : run.events) ++kinds[ev.from + " &rarr; " + ev.to];
+    rows.clear();
+    for (const auto& [k, n] : kinds) rows.push_back({k, std::to_string(n)});
+    h << "<h2>Events</h2>\n" << table({"state change", "count"}, rows);
+    rows.clear();
+    for (std::size_t i = 0; i < run.events.size() && i < 30; ++i)
+      rows.push_back({num(run.events[i].t * 1e3, 6), std::to_string(run.events[i].node), escape(run.events[i].from),
+                      escape(run.events[i].to)});
+    h << table({"t (ms)", "pad node", "from", "to"}, rows,
+               run.events.size() > 30 ? "The first 30 of " + std::to_string(run.events.size()) + " events; events.csv has them all." : "");
+  }
+  h << "</body>\n</html>\n";
+  return h.str();
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,49 @@
+// A finished run's folder read back (`dropgrid plot`, `dropgrid report`): the header and row
+// count of history.csv, events.csv, and summary.json into the same structures the run filled.
+// Missing or malformed files are InputErrors naming the file (and line) and what is wrong.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/drop_simulation.hpp"
+
+namespace dropgrid {
+
+struct EventRecord {
+  double t = 0;
+  int node = 0;
+  std::string from, to;
+};
+
+struct RunFolder {
+  std::string dir;
+  std::string history_path;
+  std::vector<std::string> columns;  // history.csv header, "t" first
+  std::size_t history_rows = 0;
+  double t_first = 0, t_last = 0;
+  std::vector<EventRecord> events;
+
+  // summary.json
+  std::string name, units, integrator, cushion_law;
+  double gravity = 0;
+  int dofs_active = 0, dofs_mass = 0, dofs_condensed = 0;
+  std::size_t model_nodes = 0, model_members = 0, model_masses = 0, model_cushions = 0;
+  double impact_velocity = 0, t_end = 0, rtol = 0;
+  DropResult result;
+
+  /// Column index of `name` in history.csv, or -1.
+  int column(const std::string& column_name) const;
+  /// Node ids that have w_ columns, in history order; pad node ids (cushion_force_ columns).
+  std::vector<int> output_nodes() const;
+  std::vector<int> pad_nodes() const;
+  /// Length, force unit names of the run's unit system ("in", "lbf" or "m", "N").
+  std::string length_unit() const;
+  std::string force_unit() const;
+};
+
+/// Reads dir/history.csv (header, row count, first and last time), dir/summary.json and, when
+/// present, dir/events.csv.
+RunFolder read_run_folder(const std::string& dir);
+
+}  // namespace dropgrid

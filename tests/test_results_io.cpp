@@ -1,0 +1,176 @@
+// Reading run folders back and turning them into charts and reports (issue 5): the parts that
+// need no external program. gnuplot and Chromium themselves are exercised by tests/results.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/history_plot.hpp"
+#include "io/html_report.hpp"
+#include "io/input_error.hpp"
+#include "io/run_folder.hpp"
+
+namespace dropgrid {
+namespace {
+namespace fs = std::filesystem;
+
+RunFolder folder(const std::string& units = "ips") {
+  RunFolder r;
+  r.dir = "runs/design_a";
+  r.history_path = "runs/design_a/history.csv";
+  r.columns = {"t", "w_1", "v_1", "a_1", "w_7", "v_7", "a_7", "cushion_force_7", "cushion_crush_7"};
+  r.units = units;
+  r.gravity = 386.04;
+  r.name = "frame";
+  return r;
+}
+
+// The message of the InputError that f throws ("" when it throws none).
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(HistoryChart, PicksTheColumnsOfTheHistoryHeaderAndScalesToG) {
+  const Chart c = history_chart({folder()}, PlotQuantity::a, {7, 1});
+  ASSERT_EQ(c.series.size(), 2u);
+  EXPECT_EQ(c.series[0].y_column, 6);  // "a_7" is the 7th column (0-based 6) of the header above
+  EXPECT_EQ(c.series[1].y_column, 3);
+  EXPECT_DOUBLE_EQ(c.series[0].y_scale, 1 / 386.04);  // length/s² to g of the run
+  EXPECT_DOUBLE_EQ(c.series[0].x_scale, 1000.0);      // s to ms
+  EXPECT_EQ(c.series[0].title, "node 7");
+  EXPECT_EQ(c.y_label, "acceleration (g)");
+  EXPECT_EQ(c.title, "frame: acceleration");
+
+  const Chart f = history_chart({folder("si")}, PlotQuantity::crush, {});
+  ASSERT_EQ(f.series.size(), 1u);
+  EXPECT_EQ(f.series[0].y_column, 8);
+  EXPECT_EQ(f.y_label, "pad crush (m)");
+}
+
+TEST(HistoryChart, OverlaysRunsWithTheirFolderNames) {
+  RunFolder b = folder();
+  b.dir = "runs/design_b/";
+  const Chart c = history_chart({folder(), b}, PlotQuantity::force, {7});
+  ASSERT_EQ(c.series.size(), 2u);
+  EXPECT_EQ(c.series[0].title, "design_a: pad 7");
+  EXPECT_EQ(c.series[1].title, "design_b: pad 7");
+  EXPECT_EQ(c.y_label, "pad force (lbf)");
+}
+
+TEST(HistoryChart, DefaultsToAtMostTenNodes) {
+  RunFolder r = folder();
+  r.columns = {"t"};
+  for (int n = 1; n <= 25; ++n)
+    for (const char* q : {"w_", "v_", "a_"}) r.columns.push_back(q + std::to_string(n));
+  const Chart c = history_chart({r}, PlotQuantity::w, {});
+  EXPECT_EQ(c.series.size(), kDefaultPlotLines);
+  EXPECT_EQ(c.series.back().title, "node 10");
+}
+
+TEST(HistoryChart, BadRequestsNameTheFileAndWhatIsWrong) {
+  EXPECT_EQ(error_of([] { history_chart({folder()}, PlotQuantity::v, {3}); }),
+            "runs/design_a/history.csv: node 3 is not in the history (output nodes: 1, 7)");
+  EXPECT_EQ(error_of([] { history_chart({folder()}, PlotQuantity::force, {1}); }),
+            "runs/design_a/history.csv: no pad on node 1 (pads: 7)");
+  EXPECT_NE(error_of([] { history_chart({folder(), folder("si")}, PlotQuantity::a, {}); }).find("differ from ips"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] { parse_plot_quantity("jerk"); }),
+            "--quantity: unknown quantity 'jerk' (expected w, v, a, force or crush)");
+  EXPECT_EQ(error_of([] { chart_format_of("x.jpeg"); }), "x.jpeg: unknown picture format '.jpeg' (use .png or .svg)");
+}
+
+TEST(GnuplotScript, ReadsTheCsvColumnsItWasGiven) {
+  Chart c;
+  c.title = "t";
+  c.series.push_back({"run's/history.csv", 0, 6, 1000.0, 0.5, 0.0, "node 7"});
+  const std::string s = gnuplot_script(c, ChartFormat::svg, "out.svg");
+  EXPECT_NE(s.find("set terminal svg"), std::string::npos);
+  // gnuplot counts columns from 1 and doubles a quote inside a single-quoted string.
+  EXPECT_NE(s.find("'run''s/history.csv' skip 1 using (column(1)*1000):(column(7)*0.5+0)"), std::string::npos) << s;
+  EXPECT_NE(s.find("set datafile separator ','"), std::string::npos);
+}
+
+RunFolder finished_run() {
+  RunFolder r = folder();
+  r.result.nodes = {{1, 12.0, -1, -1.5, 0}, {7, 31.0, -2, -1.6, 0}};
+  r.result.pads = {{7, 1.2, 0.03, false, 100.0}};
+  r.result.energy.balance_error = 1e-9;
+  return r;
+}
+
+TEST(Report, WarnsOfIncompleteRunsBottomingEnergyAndTheLimit) {
+  ReportOptions o;
+  EXPECT_TRUE(report_warnings(finished_run(), o).empty());
+  RunFolder r = finished_run();
+  r.result.complete = false;
+  r.result.failure = "at t = 0.01 s: too many steps";
+  r.result.pads[0].bottomed = true;
+  r.result.energy.balance_error = 1e-3;
+  o.limit_g = 20;
+  const std::vector<std::string> w = report_warnings(r, o);
+  ASSERT_EQ(w.size(), 4u);
+  EXPECT_EQ(w[0], "The run did not complete: at t = 0.01 s: too many steps.");
+  EXPECT_NE(w[1].find("node 7 bottomed"), std::string::npos);
+  EXPECT_NE(w[2].find("energy balance error is 0.001"), std::string::npos);
+  EXPECT_EQ(w[3], "Node 7 reaches 31 g, above the limit of 20 g.");  // node 1 (12 g) is below it
+}
+
+TEST(Report, EscapesTextAndEmbedsOnlyTheSvgElement) {
+  RunFolder r = finished_run();
+  r.name = "<script>alert(1)</script>";
+  const std::string html = html_report(r, {{"caption & more", "<?xml version=\"1.0\"?>\n<svg width=\"1\"></svg>"}}, {});
+  EXPECT_EQ(html.find("<script>"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_NE(html.find("<figure>\n<svg width=\"1\"></svg>"), std::string::npos);
+  EXPECT_EQ(html.find("<?xml"), std::string::npos);
+  EXPECT_NE(html.find("caption &amp; more"), std::string::npos);
+}
+
+class RunFolderFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dropgrid-runfolder-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const char* name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  fs::path dir_;
+};
+
+TEST_F(RunFolderFiles, ReadsAFolderAndReportsBrokenFiles) {
+  EXPECT_NE(error_of([&] { read_run_folder(dir_.string()); }).find("history.csv: no such file"), std::string::npos);
+  write("history.csv", "t,w_1,v_1,a_1\n0,0,-100,0\nx,1,2,3\n");
+  EXPECT_EQ(error_of([&] { read_run_folder(dir_.string()); }), (dir_ / "history.csv").string() + ":3: 'x' is not a number");
+  write("history.csv", "t,w_1,v_1,a_1\n0,0,-100,0\n0.001,-0.1,-99,5\n");
+  EXPECT_NE(error_of([&] { read_run_folder(dir_.string()); }).find("summary.json: no such file"), std::string::npos);
+  write("summary.json", "{\"name\": \"x\",");
+  EXPECT_NE(error_of([&] { read_run_folder(dir_.string()); }).find("summary.json: not valid JSON"), std::string::npos);
+  write("summary.json", R"({"name": "x", "units": "ips", "integrator": "bdf", "dofs": {"active": 1, "mass": 1, "condensed": 0},
+    "stats": {"steps": 5, "rhs_evals": 9, "events": 0, "wall_time_s": 0.1}, "nodes": {"1": {"peak_accel_g": 3,
+    "min_accel_g": -1, "min_w": -0.1, "max_w": 0}}, "cushions": [], "members": [],
+    "energy": {"initial": 1, "kinetic": 0, "strain": 0, "external_work": 0, "cushion": 1, "damping": 0}})");
+  EXPECT_NE(error_of([&] { read_run_folder(dir_.string()); }).find("summary.json: energy.balance_error: missing"), std::string::npos);
+  std::string ok = R"({"name": "x", "units": "ips", "integrator": "bdf", "dofs": {"active": 1, "mass": 1, "condensed": 0},
+    "stats": {"steps": 5, "rhs_evals": 9, "events": 0, "wall_time_s": 0.1}, "nodes": {"1": {"peak_accel_g": 3,
+    "min_accel_g": -1, "min_w": -0.1, "max_w": 0}}, "cushions": [], "members": [],
+    "energy": {"initial": 1, "kinetic": 0, "strain": 0, "external_work": 0, "cushion": 1, "damping": 0, "balance_error": 0}})";
+  write("summary.json", ok);
+  const RunFolder r = read_run_folder(dir_.string());
+  EXPECT_EQ(r.history_rows, 2u);
+  EXPECT_DOUBLE_EQ(r.t_last, 0.001);
+  EXPECT_DOUBLE_EQ(r.gravity, 386.088);  // no "gravity" key: the standard g of the units
+  ASSERT_EQ(r.result.nodes.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.result.nodes[0].peak_accel_g, 3);
+  EXPECT_EQ(r.output_nodes(), std::vector<int>{1});
+}
+
+}  // namespace
+}  // namespace dropgrid
