@@ -42,6 +42,7 @@ struct PlotArgs {
   std::vector<int> nodes;
   std::string quantity = "a";
   std::string out;  // default: FIRST_RUN/plot_<quantity>.png
+  std::string size = "1000x560";  // pixels, WIDTHxHEIGHT
 };
 
 int run_plot(const PlotArgs& args);

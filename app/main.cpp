@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--quantity", plot.quantity, "w (displacement), v (velocity), a (acceleration in g, default), "
                                                     "force or crush (pads)");
   plot_cmd->add_option("-o,--output", plot.out, "picture file, .png or .svg (default: RUN/plot_QUANTITY.png)");
+  plot_cmd->add_option("--size", plot.size, "picture size in pixels, WIDTHxHEIGHT (default 1000x560)");
 
   app::ReportArgs report;
   CLI::App* report_cmd = cli.add_subcommand("report", "one self-contained HTML page of a run: tables, plots, energy, warnings");

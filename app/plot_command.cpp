@@ -3,6 +3,7 @@
 
 #include "app/commands.hpp"
 #include "io/history_plot.hpp"
+#include "io/input_error.hpp"
 
 namespace dropgrid::app {
 
@@ -10,7 +11,14 @@ int run_plot(const PlotArgs& args) {
   const PlotQuantity q = parse_plot_quantity(args.quantity);
   std::vector<RunFolder> runs;
   for (const std::string& dir : args.runs) runs.push_back(read_run_folder(dir));
-  const Chart chart = history_chart(runs, q, args.nodes);
+  int width = 0, height = 0;
+  char tail = 0;
+  if (std::sscanf(args.size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 100 || height < 100 || width > 10000 ||
+      height > 10000)
+    throw InputError("--size: '" + args.size + "' is not WIDTHxHEIGHT in pixels (100 to 10000 each)");
+  Chart chart = history_chart(runs, q, args.nodes);
+  chart.width = width;
+  chart.height = height;
   const std::string out =
       args.out.empty() ? (std::filesystem::path(args.runs.front()) / (std::string("plot_") + plot_quantity_name(q) + ".png")).string()
                        : args.out;

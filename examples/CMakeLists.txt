@@ -5,6 +5,11 @@ add_test(NAME example.platform.modes
 set_tests_properties(example.platform.modes PROPERTIES LABELS example
   PASS_REGULAR_EXPRESSION "rigid-body modes: 3")
 
+add_test(NAME example.platform.drop
+         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/platform/platform.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/platform)
+set_tests_properties(example.platform.drop PROPERTIES LABELS example
+  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
+
 foreach(case m37 m37_with_m7)
   add_test(NAME example.m37.${case}
            COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/m37/${case}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/${case})
