@@ -56,3 +56,24 @@ struct ReportArgs {
 int run_report(const ReportArgs& args);
 
 }  // namespace dropgrid::app
+
+#include "core/grid_generator.hpp"
+#include "core/ladder_generator.hpp"
+
+namespace dropgrid::app {
+
+struct GenerateArgs {
+  GridSpec grid;
+  LadderSpec ladder;
+  std::string out;
+  std::string name;
+  double t_end = 0.02, output_interval = 1e-3;
+  std::string integrator = "bdf";
+  std::string law = "report";
+  bool all_outputs = false;  // grid: every node's history (default: corners and centre)
+};
+
+int run_generate_grid(const GenerateArgs& args);
+int run_generate_ladder(const GenerateArgs& args);
+
+}  // namespace dropgrid::app

@@ -57,6 +57,73 @@ int main(int argc, char** argv) {
   report_cmd->add_option("--limit-g", report.limit_g, "warn where a node's peak acceleration exceeds this many g")
       ->check(CLI::PositiveNumber);
 
+  app::GenerateArgs gen;
+  CLI::App* generate_cmd = cli.add_subcommand("generate", "write a model file: the benchmark grid or a truck ladder frame");
+  generate_cmd->require_subcommand(1);
+  auto common = [&](CLI::App* c) {
+    c->add_option("-o,--output", gen.out, "model file to write (YAML)")->required();
+    c->add_option("--name", gen.name, "model name");
+    c->add_option("--t-end", gen.t_end, "simulated time in s (default 0.02)")->check(CLI::PositiveNumber);
+    c->add_option("--output-interval", gen.output_interval, "history interval in s (default 0.001)")->check(CLI::PositiveNumber);
+    c->add_option("--integrator", gen.integrator, "bdf (default), adams, erk or rk4");
+    c->add_option("--law", gen.law, "cushion law: report (default) or elastic_plastic");
+  };
+  CLI::App* grid_cmd = generate_cmd->add_subcommand(
+      "grid", "NX x NY nodes SPACING apart, members between neighbours, a weight at every node, report pads at every k-th node");
+  common(grid_cmd);
+  grid_cmd->add_option("--nx", gen.grid.nx, "nodes in x")->required()->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--ny", gen.grid.ny, "nodes in y")->required()->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--spacing", gen.grid.spacing, "node spacing in in (default 12)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--E", gen.grid.E, "Young's modulus in psi (default 29e6)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--G", gen.grid.G, "shear modulus in psi (default 11.2e6)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--I", gen.grid.I, "members' second moment of area in in^4 (default 0.3393)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--J", gen.grid.J, "members' torsion constant in in^4 (default 0.6786; 0: none)")->check(CLI::NonNegativeNumber);
+  grid_cmd->add_option("--node-weight", gen.grid.node_weight, "weight lumped at every node in lbf (default 10)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--pad-every", gen.grid.pad_every, "a pad at every k-th node in x and y (default 4; 0: none)")->check(CLI::NonNegativeNumber);
+  grid_cmd->add_option("--pad-g", gen.grid.pad_g, "pad force / tributary weight (default 12)")->check(CLI::PositiveNumber);
+  grid_cmd->add_option("--drop-height", gen.grid.drop_height, "free-fall height in in (default 18)")->check(CLI::NonNegativeNumber);
+  grid_cmd->add_flag("--all-outputs", gen.all_outputs, "histories of every node (default: the corners and the centre)");
+
+  CLI::App* ladder_cmd = generate_cmd->add_subcommand(
+      "ladder", "a truck ladder frame: two rails, cross members, engine, cab and cargo weights, axles with wheels on "
+                "springs, pads under the rails sized by the report's rule F = W (G + 1)");
+  common(ladder_cmd);
+  LadderSpec& L = gen.ladder;
+  ladder_cmd->add_option("--length", L.length, "rail length in in (default 170)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--width", L.width, "distance between the rails in in (default 34)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--node-spacing", L.node_spacing, "rail node spacing in in (default 10)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--rail-I", L.rail_I, "rail I in in^4 (default 11)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--rail-J", L.rail_J, "rail J in in^4 (default 0.08)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--cross-I", L.cross_I, "cross member I in in^4 (default 2)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--cross-J", L.cross_J, "cross member J in in^4 (default 0.05)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--rail-weight", L.rail_weight_per_in, "weight of each rail per in, lbf/in (default 0.75)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--cross-stations", L.cross_stations, "x of the cross members, comma-separated (default: ends, axles, mid)")
+      ->delimiter(',');
+  ladder_cmd->add_option("--engine", L.engine_weight, "engine and transmission weight in lbf (default 1100)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--engine-from", L.engine_from, "engine span start x in in (default 10)");
+  ladder_cmd->add_option("--engine-to", L.engine_to, "engine span end x in in (default 50)");
+  ladder_cmd->add_option("--cab", L.cab_weight, "cab weight in lbf (default 800)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--cab-from", L.cab_from, "cab span start x in in (default 50)");
+  ladder_cmd->add_option("--cab-to", L.cab_to, "cab span end x in in (default 90)");
+  ladder_cmd->add_option("--cargo", L.cargo_weight, "body and payload weight in lbf (default 2100)")->check(CLI::NonNegativeNumber);
+  ladder_cmd->add_option("--cargo-from", L.cargo_from, "cargo span start x in in (default 95)");
+  ladder_cmd->add_option("--cargo-to", L.cargo_to, "cargo span end x in in (default 170)");
+  ladder_cmd->add_option("--front-axle", L.front_axle, "front axle x in in (default 24)");
+  ladder_cmd->add_option("--rear-axle", L.rear_axle, "rear axle x in in (default 136)");
+  ladder_cmd->add_option("--front-axle-weight", L.front_axle_weight, "front axle with wheels, lbf (default 450)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--rear-axle-weight", L.rear_axle_weight, "rear axle with wheels, lbf (default 550)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--wheel-spring", L.wheel_spring, "spring rate per wheel (suspension and tyre), lbf/in (default 400)")
+      ->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--pad-every", L.pad_every, "a pad under every k-th rail node, ends included (default 1)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--design-g", L.design_g, "design deceleration G of the report's rule (default 12)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_flag("--wheel-pads,!--no-wheel-pads", L.wheel_pads, "pads under the wheels too (default; --no-wheel-pads: "
+                                                                       "the wheels' weight goes to the rail pad at the axle)");
+  ladder_cmd->add_option("--honeycomb-stress", L.honeycomb_stress, "honeycomb stacks of this plateau stress in psi (default: constant-force pads)")
+      ->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--honeycomb-modulus", L.honeycomb_modulus, "honeycomb modulus in psi (default 1500)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--pad-thickness", L.pad_thickness, "honeycomb thickness in in (default 3)")->check(CLI::PositiveNumber);
+  ladder_cmd->add_option("--drop-height", L.drop_height, "free-fall height in in (default 18)")->check(CLI::NonNegativeNumber);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +135,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return app::run_drop(run);
     if (*plot_cmd) return app::run_plot(plot);
     if (*report_cmd) return app::run_report(report);
+    if (*grid_cmd) return app::run_generate_grid(gen);
+    if (*ladder_cmd) return app::run_generate_ladder(gen);
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
     return 1;

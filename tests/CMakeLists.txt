@@ -19,6 +19,7 @@ dropgrid_add_test(test_vector_kernels test_vector_kernels.cpp)
 
 dropgrid_add_test(test_model_reader test_model_reader.cpp)
 dropgrid_add_test(test_results_io test_results_io.cpp)
+dropgrid_add_test(test_generators test_generators.cpp)
 
 # Command-line behaviour: exit status, one-line errors, nothing written on failure.
 function(dropgrid_cli_test name)
@@ -127,3 +128,13 @@ dropgrid_cli_test(report_no_history STATUS 1 LINES 1 ABSENT report.html
   OUTPUT "history\\.csv: no such file" ARGS report . -o report.html)
 set_tests_properties(cli.plot_unknown_node cli.plot_unknown_pad cli.plot_unknown_quantity cli.plot_bad_format
                      PROPERTIES FIXTURES_REQUIRED run_m37)
+
+# dropgrid generate: a generated file runs; bad options are one-line errors.
+dropgrid_cli_test(generate_grid STATUS 0 FILE grid.yaml OUTPUT "wrote grid\\.yaml: 80 nodes, 142 members, 6 pads"
+  ARGS generate grid --nx 10 --ny 8 -o grid.yaml)
+dropgrid_cli_test(generate_ladder_station STATUS 1 LINES 1 ABSENT truck.yaml
+  OUTPUT "generate ladder: every station must lie on the rails"
+  ARGS generate ladder --rear-axle 400 -o truck.yaml)
+dropgrid_cli_test(generate_ladder_law STATUS 1 LINES 1 ABSENT truck.yaml
+  OUTPUT "--law elastic_plastic needs honeycomb pads"
+  ARGS generate ladder --law elastic_plastic -o truck.yaml)

@@ -1,0 +1,148 @@
+#include "io/model_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+
+namespace dropgrid {
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return b;
+}
+
+// A YAML plain or double-quoted scalar for free text.
+std::string text(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string model_yaml(const Model& m, const std::string& comment) {
+  std::ostringstream y;
+  if (!comment.empty()) {
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line)) y << (line.empty() ? "#" : "# " + line) << "\n";
+  }
+  auto id = [&](int node) { return m.nodes[static_cast<std::size_t>(node)].id; };
+  if (!m.name.empty()) y << "name: " << text(m.name) << "\n";
+  y << "units: " << unit_system_name(m.units) << "\n";
+  if (m.gravity != standard_gravity(m.units)) y << "gravity: " << num(m.gravity) << "\n";
+
+  if (!m.sections.empty()) {
+    y << "\nsections:\n";
+    for (const Section& s : m.sections) {
+      y << "  " << s.name << ": {EI: " << num(s.EI);
+      if (s.GJ > 0) y << ", GJ: " << num(s.GJ);
+      y << "}\n";
+    }
+  }
+  y << "\nnodes:\n";
+  for (const Node& n : m.nodes) y << "  " << n.id << ": [" << num(n.x) << ", " << num(n.y) << "]\n";
+  if (!m.members.empty()) {
+    y << "\nmembers:\n";
+    for (const Member& e : m.members)
+      y << "  - {nodes: [" << id(e.a) << ", " << id(e.b) << "], section: " << m.sections[static_cast<std::size_t>(e.section)].name
+        << "}\n";
+  }
+  if (!m.springs.empty()) {
+    y << "\nsprings:\n";
+    for (const Spring& s : m.springs) y << "  - {nodes: [" << id(s.a) << ", " << id(s.b) << "], k: " << num(s.k) << "}\n";
+  }
+  if (!m.dampers.empty()) {
+    y << "\ndampers:\n";
+    for (const Damper& d : m.dampers) y << "  - {nodes: [" << id(d.a) << ", " << id(d.b) << "], c: " << num(d.c) << "}\n";
+  }
+  if (!m.masses.empty()) {
+    y << "\nmasses:\n";
+    for (const MassEntry& e : m.masses) {
+      y << "  - {node: " << id(e.node);
+      if (e.m > 0) {
+        if (e.given_as_weight && m.gravity > 0)
+          y << ", weight: " << num(e.m * m.gravity);
+        else
+          y << ", mass: " << num(e.m);
+      }
+      if (e.Ix > 0) y << ", Ix: " << num(e.Ix);
+      if (e.Iy > 0) y << ", Iy: " << num(e.Iy);
+      y << "}\n";
+    }
+  }
+  if (!m.loads.empty()) {
+    y << "\nloads:\n";
+    for (const Load& l : m.loads) y << "  - {node: " << id(l.node) << ", force: " << num(l.force) << "}\n";
+  }
+  if (!m.cushion_materials.empty()) {
+    y << "\ncushion_materials:\n";
+    for (const CushionMaterial& c : m.cushion_materials) {
+      y << "  " << c.name << ": {";
+      std::string sep;
+      if (c.stress) y << sep << "stress: " << num(*c.stress), sep = ", ";
+      if (c.modulus) y << sep << "modulus: " << num(*c.modulus), sep = ", ";
+      if (c.densification_strain) y << sep << "densification_strain: " << num(*c.densification_strain), sep = ", ";
+      if (!c.curve.empty()) {
+        y << sep << "curve: [";
+        for (std::size_t i = 0; i < c.curve.size(); ++i)
+          y << (i ? ", " : "") << "[" << num(c.curve[i].first) << ", " << num(c.curve[i].second) << "]";
+        y << "]";
+      }
+      y << "}\n";
+    }
+  }
+  if (!m.cushions.empty()) {
+    y << "\ncushions:\n";
+    for (const Cushion& c : m.cushions) {
+      y << "  - {node: " << id(c.node);
+      if (c.force) y << ", force: " << num(*c.force);
+      if (c.material >= 0) y << ", material: " << m.cushion_materials[static_cast<std::size_t>(c.material)].name;
+      if (c.area) y << ", area: " << num(*c.area);
+      if (c.thickness) y << ", thickness: " << num(*c.thickness);
+      if (c.stroke) y << ", stroke: " << num(*c.stroke);
+      if (c.gap != 0) y << ", gap: " << num(c.gap);
+      if (c.law) y << ", law: " << cushion_law_name(*c.law);
+      y << "}\n";
+    }
+  }
+  if (m.drop.given) {
+    y << "\ndrop:\n";
+    if (m.drop.height)
+      y << "  height: " << num(*m.drop.height) << "\n";
+    else
+      y << "  velocity: " << num(m.drop.velocity) << "\n";
+  }
+  if (m.damping.ratio) {
+    y << "\ndamping: {ratio: " << num(*m.damping.ratio) << ", f1: " << num(*m.damping.f1) << ", f2: " << num(*m.damping.f2) << "}\n";
+  } else if (m.damping.alpha != 0 || m.damping.beta != 0) {
+    y << "\ndamping: {alpha: " << num(m.damping.alpha) << ", beta: " << num(m.damping.beta) << "}\n";
+  }
+  if (m.analysis.given) {
+    const Analysis& a = m.analysis;
+    y << "\nanalysis:\n  t_end: " << num(a.t_end) << "\n  output_interval: " << num(a.output_interval)
+      << "\n  integrator: " << integrator_name(a.integrator) << "\n  rtol: " << num(a.rtol) << "\n  atol: " << num(a.atol) << "\n";
+    if (a.h) y << "  h: " << num(*a.h) << "\n";
+    y << "  cushion_law: " << cushion_law_name(a.cushion_law) << "\n";
+    if (a.max_steps > 0) y << "  max_steps: " << a.max_steps << "\n";
+  }
+  if (!m.output_nodes.empty()) {
+    y << "\noutput:\n  nodes: [";
+    for (std::size_t i = 0; i < m.output_nodes.size(); ++i) y << (i ? ", " : "") << id(m.output_nodes[i]);
+    y << "]\n";
+  }
+  return y.str();
+}
+
+void write_model_file(const std::string& path, const Model& model, const std::string& comment) {
+  write_file_atomically(path, model_yaml(model, comment));
+}
+
+}  // namespace dropgrid
