@@ -87,22 +87,32 @@ Model make_ladder_model(const LadderSpec& s) {
   std::vector<int> pad_stations;
   for (int i = 0; i < n; i += s.pad_every) pad_stations.push_back(i);
   if (pad_stations.back() != n - 1) pad_stations.push_back(n - 1);
-  auto nearest_pad = [&](int i) {
+  // A node halfway between two pads gives half its weight to each.
+  auto share = [&](int i, auto&& add) {
     int best = pad_stations.front();
     for (int p : pad_stations)
       if (std::abs(p - i) < std::abs(best - i)) best = p;
-    return best;
+    int other = -1;
+    for (int p : pad_stations)
+      if (p != best && std::abs(p - i) == std::abs(best - i)) other = p;
+    if (other < 0) {
+      add(best, 1.0);
+    } else {
+      add(best, 0.5);
+      add(other, 0.5);
+    }
   };
   std::vector<double> tributary(m.nodes.size(), 0.0);
   for (int side = 0; side < 2; ++side)
-    for (int i = 0; i < n; ++i) tributary[static_cast<std::size_t>(rail(side, nearest_pad(i)))] += weight[static_cast<std::size_t>(rail(side, i))];
+    for (int i = 0; i < n; ++i)
+      share(i, [&](int p, double f) { tributary[static_cast<std::size_t>(rail(side, p))] += f * weight[static_cast<std::size_t>(rail(side, i))]; });
   for (int axle = 0; axle < 2; ++axle)
     for (int side = 0; side < 2; ++side) {
       const double w = weight[static_cast<std::size_t>(wheel(axle, side))];
       if (s.wheel_pads)
         tributary[static_cast<std::size_t>(wheel(axle, side))] += w;
       else
-        tributary[static_cast<std::size_t>(rail(side, nearest_pad(axle_station[axle])))] += w;
+        share(axle_station[axle], [&](int p, double f) { tributary[static_cast<std::size_t>(rail(side, p))] += f * w; });
     }
   if (s.honeycomb_stress > 0) {
     CushionMaterial c;

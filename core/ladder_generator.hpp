@@ -5,7 +5,8 @@
 // and pads under the rails (and, optionally, under the wheels).
 //
 // Pads are sized by the report's rule for a design deceleration of G: each pad carries the
-// weight W tributary to it (rail nodes nearest to it, with what hangs there) and pushes with
+// weight W tributary to it (rail nodes nearest to it, with what hangs there; a node halfway
+// between two pads gives half to each) and pushes with
 // F = W (G + 1) - a constant force for the `report` law, or a honeycomb stack of area
 // A = W (G + 1) / S of a material with plateau stress S. Defaults describe a 3/4-ton truck of the
 // M37 class (wheelbase 112 in, curb weight about 5,700 lb; see examples/truck/README.md).

@@ -16,3 +16,8 @@ foreach(case m37 m37_with_m7)
   set_tests_properties(example.m37.${case} PROPERTIES LABELS example
     PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
 endforeach()
+
+add_test(NAME example.truck
+         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/truck/truck.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/truck)
+set_tests_properties(example.truck PROPERTIES LABELS example
+  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
