@@ -1,0 +1,317 @@
+// Scaling benchmark (issue 4): square grids of the "grid" family (12 in spacing, 10 lbf per node,
+// report pads at every 4th node) from 10 x 10 to 584 x 584 nodes (1.02 million DOFs).
+//
+//   bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--out DIR]
+//
+// Each size runs in a child process of its own (so that its peak memory is its own), which
+// measures, with medians of R repetitions where a column is cheap enough to repeat:
+//   assembly      elements, DOF numbering, K and M, block split (all threads, and 1 thread)
+//   factor        CHOLMOD analysis + numeric factorization of K22
+//   kstar         one application y = K* x (all threads, and 1 thread), and its ratio to the
+//                 time needed just to stream L (twice: forward and back), K12, K21 and K11
+//                 through memory once at the machine's triad bandwidth
+//   newton        one numeric factorization of the Newton matrix, one Newton solve
+//   drop          a 20 ms drop with bdf (sizes up to --drop-up-to nodes per side) and erk
+//                 (up to --erk-up-to), with steps, events and right-hand sides
+//   peak memory   of the child process
+// The parent measures the triad bandwidth, describes the machine, writes DIR/scaling.csv and
+// DIR/scaling.md (a table, and the growth exponent of each column between 1e4 and 1e6 DOFs).
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "benchmarks/growth_fit.hpp"
+#include "benchmarks/peak_memory.hpp"
+#include "benchmarks/stream_triad.hpp"
+#include "core/assembly.hpp"
+#include "core/drop_simulation.hpp"
+#include "core/grid_generator.hpp"
+#include "core/huge_pages.hpp"
+#include "core/sparse_kernels.hpp"
+
+namespace dropgrid::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Median of `reps` timings of f (seconds).
+double median_time(int reps, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    t.push_back(seconds_since(t0));
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// Median over batches of a fast operation: each batch repeats f until it lasts 50 ms.
+double median_fast(int reps, const std::function<void()>& f) {
+  int per_batch = 1;
+  for (;;) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < per_batch; ++i) f();
+    if (seconds_since(t0) > 0.05 || per_batch > (1 << 20)) break;
+    per_batch *= 2;
+  }
+  return median_time(reps, [&] {
+           for (int i = 0; i < per_batch; ++i) f();
+         }) /
+         per_batch;
+}
+
+Model grid_model(int n) {
+  Model m = make_grid_model({.nx = n, .ny = n, .pad_every = 4});
+  m.analysis.given = true;
+  m.analysis.t_end = 0.02;
+  m.analysis.output_interval = 1e-3;
+  m.output_nodes = {0, n - 1, n * (n / 2) + n / 2, n * (n - 1), n * n - 1};  // corners and centre
+  return m;
+}
+
+using Row = std::map<std::string, double>;
+
+// --- one size (child process) -------------------------------------------------------------
+Row measure(int n, int reps, bool drop_bdf, bool drop_erk) {
+  Row row;
+  const Model model = grid_model(n);
+  const int threads = omp_get_max_threads();
+  row["n"] = n;
+  row["nodes"] = static_cast<double>(model.nodes.size());
+  row["pads"] = static_cast<double>(model.cushions.size());
+
+  auto assemble = [&] {
+    const ElementList e = build_elements(model);
+    const DofMap d = DofMap::build(e, static_cast<int>(model.nodes.size()));
+    const SparseMatrix k = assemble_lower(e, d, Contribution::stiffness);
+    const SparseMatrix mass = assemble_lower(e, d, Contribution::mass);
+    const PartitionedMatrix p = PartitionedMatrix::split(k, d.n_massed());
+    if (p.k22_lower.nonZeros() + mass.nonZeros() == 0) std::abort();
+  };
+  row["assembly_ms"] = 1e3 * median_time(reps, assemble);
+  omp_set_num_threads(1);
+  row["assembly_1t_ms"] = 1e3 * median_time(reps, assemble);
+  omp_set_num_threads(threads);
+
+  StructuralSystem system(model);
+  const PartitionedMatrix& b = system.condensed().blocks();
+  row["dofs"] = system.dofs().n_active();
+  row["massed"] = system.n_massed();
+  row["factor_ms"] = 1e3 * median_time(reps, [&] {
+    SparseCholesky f;
+    f.analyze(b.k22_lower);
+    if (!f.factorize(b.k22_lower).ok()) std::abort();
+  });
+  const SparseCholesky& l = system.condensed().k22_factor();
+  row["nnz_L"] = static_cast<double>(l.factor_nonzeros());
+
+  Vector x = Vector::Random(system.n_massed()), y(system.n_massed());
+  row["kstar_ms"] = 1e3 * median_fast(reps, [&] { system.condensed().apply(x.data(), y.data()); });
+  omp_set_num_threads(1);
+  row["kstar_1t_ms"] = 1e3 * median_fast(reps, [&] { system.condensed().apply(x.data(), y.data()); });
+  omp_set_num_threads(threads);
+  // Bytes one K* application must read at least: L twice (8-byte values), K21 and K12 once each
+  // and K11 (values and 4-byte row indices), and the vectors.
+  const double n1 = system.n_massed(), n2 = system.n_massless();
+  row["kstar_bytes"] = 2.0 * 8 * static_cast<double>(l.factor_nonzeros()) +
+                       12.0 * static_cast<double>(b.k21.nonZeros() + b.k12.nonZeros() + b.k11.nonZeros()) +
+                       8.0 * (4 * n2 + 3 * n1);
+
+  {
+    DropProblem p(system);
+    p.newton_setup(1e-5);  // symbolic analysis (once per run)
+    row["newton_setup_ms"] = 1e3 * median_time(reps, [&] { p.newton_setup(1e-5); });
+    Vector rhs = Vector::Random(p.size()), sol(p.size());
+    row["newton_solve_ms"] = 1e3 * median_fast(reps, [&] { p.newton_solve(rhs.data(), sol.data()); });
+  }
+  auto drop = [&](Integrator integrator, const char* name) {
+    Model m = model;
+    m.analysis.integrator = integrator;
+    StructuralSystem s(m);
+    DropProblem p(s);
+    const auto t0 = Clock::now();
+    const DropResult r = simulate(p, {});
+    const std::string k = name;
+    row["drop_" + k + "_s"] = seconds_since(t0);
+    row[k + "_steps"] = static_cast<double>(r.stats.steps);
+    row[k + "_rhs"] = static_cast<double>(r.stats.rhs_evals);
+    row[k + "_events"] = static_cast<double>(r.events_count);
+    row[k + "_setups"] = static_cast<double>(r.stats.newton_setups);
+    row[k + "_complete"] = r.complete ? 1 : 0;
+  };
+  if (drop_bdf) drop(Integrator::bdf, "bdf");
+  if (drop_erk) drop(Integrator::erk, "erk");
+  row["peak_rss_mib"] = peak_rss_mib();
+  return row;
+}
+
+// --- the parent -------------------------------------------------------------------------------
+std::string machine_description() {
+  std::string cpu = "unknown CPU";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  double mem_gib = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);)
+    if (line.rfind("MemTotal:", 0) == 0) mem_gib = std::atof(line.c_str() + 9) / (1024.0 * 1024.0);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s, %ld logical CPUs, %.1f GiB memory, %d OpenMP threads, compiler %s", cpu.c_str(),
+                sysconf(_SC_NPROCESSORS_ONLN), mem_gib, omp_get_max_threads(), __VERSION__);
+  return buf;
+}
+
+Row parse_row(const std::string& text) {
+  Row r;
+  std::istringstream in(text);
+  std::string kv;
+  while (in >> kv) {
+    const std::size_t eq = kv.find('=');
+    if (eq != std::string::npos) r[kv.substr(0, eq)] = std::atof(kv.c_str() + eq + 1);
+  }
+  return r;
+}
+
+std::vector<int> parse_sizes(const std::string& s) {
+  std::vector<int> v;
+  std::istringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::atoi(item.c_str()));
+  return v;
+}
+
+int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_up_to, const std::string& out) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string machine = machine_description();
+  const double bandwidth = triad_bandwidth();
+  std::printf("machine: %s\ntriad bandwidth: %.2f GB/s\n", machine.c_str(), bandwidth / 1e9);
+  std::vector<Row> rows;
+  for (int n : sizes) {
+    const std::string cmd = "\"" + self + "\" --one " + std::to_string(n) + " --reps " + std::to_string(reps) +
+                            (n <= drop_up_to ? " --bdf" : "") + (n <= erk_up_to ? " --erk" : "");
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return 1;
+    std::string text;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p)) text += buf;
+    if (::pclose(p) != 0) {
+      std::fprintf(stderr, "bench_scaling: size %d failed\n%s", n, text.c_str());
+      return 1;
+    }
+    Row r = parse_row(text.substr(text.find("ROW")));
+    r["kstar_bound_ratio"] = r["kstar_ms"] / (1e3 * r["kstar_bytes"] / bandwidth);
+    rows.push_back(r);
+    std::printf("%4d x %-4d %9.0f DOFs  assembly %8.2f ms  factor %9.2f ms  K* %8.3f ms (%.2fx bound)  drop bdf %s s\n", n, n,
+                r["dofs"], r["assembly_ms"], r["factor_ms"], r["kstar_ms"], r["kstar_bound_ratio"],
+                r.count("drop_bdf_s") ? std::to_string(r["drop_bdf_s"]).c_str() : "-");
+    std::fflush(stdout);
+  }
+
+  const std::vector<std::string> columns = {
+      "n",           "nodes",           "dofs",           "massed",        "pads",         "nnz_L",
+      "assembly_ms", "assembly_1t_ms",  "factor_ms",      "kstar_ms",      "kstar_1t_ms",  "kstar_bytes",
+      "kstar_bound_ratio", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "bdf_steps", "bdf_events",
+      "bdf_rhs", "bdf_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib"};
+  std::filesystem::create_directories(out);
+  std::ofstream csv(std::filesystem::path(out) / "scaling.csv");
+  for (std::size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
+  csv << "\n";
+  for (const Row& r : rows) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      csv << (i ? "," : "");
+      if (r.count(columns[i])) csv << r.at(columns[i]);
+    }
+    csv << "\n";
+  }
+
+  std::ofstream md(std::filesystem::path(out) / "scaling.md");
+  md << "Machine: " << machine << "; triad bandwidth " << bandwidth / 1e9 << " GB/s. Medians of " << reps
+     << " repetitions (drops: one run).\n\n";
+  md << "| grid | DOFs | pads | assembly ms (1 thread) | K22 analysis + factor ms | K* ms (1 thread) | K* / stream bound | "
+        "Newton setup ms | Newton solve ms | bdf drop s (steps, events) | erk drop s (steps) | peak MiB |\n";
+  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  char line[1024];
+  for (const Row& r : rows) {
+    auto get = [&](const char* k) { return r.count(k) ? r.at(k) : -1.0; };
+    std::string bdf = "-", erk = "-";
+    if (r.count("drop_bdf_s")) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f, %.0f)", get("drop_bdf_s"), get("bdf_steps"), get("bdf_events"));
+      bdf = line;
+    }
+    if (r.count("drop_erk_s")) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f)", get("drop_erk_s"), get("erk_steps"));
+      erk = line;
+    }
+    std::snprintf(line, sizeof line, "| %.0f x %.0f | %.0f | %.0f | %.3g (%.3g) | %.3g | %.3g (%.3g) | %.2f | %.3g | %.3g | %s | %s | %.0f |\n",
+                  get("n"), get("n"), get("dofs"), get("pads"), get("assembly_ms"), get("assembly_1t_ms"), get("factor_ms"),
+                  get("kstar_ms"), get("kstar_1t_ms"), get("kstar_bound_ratio"), get("newton_setup_ms"), get("newton_solve_ms"),
+                  bdf.c_str(), erk.c_str(), get("peak_rss_mib"));
+    md << line;
+  }
+  md << "\nGrowth exponents p (time ~ DOFs^p, least squares over the sizes with 1e4 to 1.1e6 DOFs):\n\n";
+  for (const char* c : {"assembly_ms", "factor_ms", "kstar_ms", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "drop_erk_s",
+                        "peak_rss_mib"}) {
+    std::vector<double> x, y;
+    for (const Row& r : rows)
+      if (r.at("dofs") >= 1e4 && r.at("dofs") <= 1.1e6 && r.count(c)) {
+        x.push_back(r.at("dofs"));
+        y.push_back(r.at(c));
+      }
+    std::snprintf(line, sizeof line, "- %s: %.2f (%zu sizes)\n", c, growth_exponent(x, y), x.size());
+    md << line;
+  }
+  std::printf("wrote %s/scaling.csv and scaling.md\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace dropgrid::bench
+
+int main(int argc, char** argv) {
+  using namespace dropgrid;
+  enable_huge_pages(argc, argv);
+  std::vector<int> sizes = {10, 32, 58, 100, 180, 316, 450, 584};
+  int reps = 3, one = 0, drop_up_to = 584, erk_up_to = 316;
+  bool bdf = false, erk = false;
+  std::string out = "scaling";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--sizes") sizes = bench::parse_sizes(next());
+    else if (a == "--reps") reps = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--drop-up-to") drop_up_to = std::atoi(next().c_str());
+    else if (a == "--erk-up-to") erk_up_to = std::atoi(next().c_str());
+    else if (a == "--out") out = next();
+    else if (a == "--one") one = std::atoi(next().c_str());
+    else if (a == "--bdf") bdf = true;
+    else if (a == "--erk") erk = true;
+    else {
+      std::fprintf(stderr, "usage: bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--out DIR]\n");
+      return 2;
+    }
+  }
+  if (one > 0) {
+    const bench::Row r = bench::measure(one, reps, bdf, erk);
+    std::printf("ROW");
+    for (const auto& [k, v] : r) std::printf(" %s=%.9g", k.c_str(), v);
+    std::printf("\n");
+    return 0;
+  }
+  return bench::run_parent(sizes, reps, drop_up_to, erk_up_to, out);
+}
