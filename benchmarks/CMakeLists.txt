@@ -14,7 +14,7 @@ dropgrid_target_defaults(bench_drop)
 
 # Scaling from 10 x 10 to 584 x 584 grids (issue 4): CSV and markdown tables, growth exponents.
 #   ./benchmarks/bench_scaling --out scaling      (see the header of bench_scaling.cpp)
-add_executable(bench_scaling bench_scaling.cpp stream_triad.cpp peak_memory.cpp)
+add_executable(bench_scaling bench_scaling.cpp dense_baseline.cpp stream_triad.cpp peak_memory.cpp)
 target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_scaling PRIVATE dropgrid_core OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_scaling)

@@ -1,7 +1,7 @@
 // Scaling benchmark (issue 4): square grids of the "grid" family (12 in spacing, 10 lbf per node,
 // report pads at every 4th node) from 10 x 10 to 584 x 584 nodes (1.02 million DOFs).
 //
-//   bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--out DIR]
+//   bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--dense-up-to N] [--out DIR]
 //
 // Each size runs in a child process of its own (so that its peak memory is its own), which
 // measures, with medians of R repetitions where a column is cheap enough to repeat:
@@ -14,6 +14,8 @@
 //   drop          a 20 ms drop with bdf (sizes up to --drop-up-to nodes per side) and erk
 //                 (up to --erk-up-to), with steps, events and right-hand sides
 //   peak memory   of the child process
+//   dense         the report's method (benchmarks/dense_baseline.hpp) on the same bdf run, up to
+//                 --dense-up-to nodes per side
 // The parent measures the triad bandwidth, describes the machine, writes DIR/scaling.csv and
 // DIR/scaling.md (a table, and the growth exponent of each column between 1e4 and 1e6 DOFs).
 #include <omp.h>
@@ -32,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/dense_baseline.hpp"
 #include "benchmarks/growth_fit.hpp"
 #include "benchmarks/peak_memory.hpp"
 #include "benchmarks/stream_triad.hpp"
@@ -86,7 +89,7 @@ Model grid_model(int n) {
 using Row = std::map<std::string, double>;
 
 // --- one size (child process) -------------------------------------------------------------
-Row measure(int n, int reps, bool drop_bdf, bool drop_erk) {
+Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool dense) {
   Row row;
   const Model model = grid_model(n);
   const int threads = omp_get_max_threads();
@@ -156,6 +159,13 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk) {
   if (drop_bdf) drop(Integrator::bdf, "bdf");
   if (drop_erk) drop(Integrator::erk, "erk");
   row["peak_rss_mib"] = peak_rss_mib();
+  if (dense) {  // the report's method on the same run (its memory is not in peak_rss_mib)
+    const DenseRunResult d = run_dense_drop(system, Integrator::bdf);
+    row["dense_drop_s"] = d.seconds;
+    row["dense_setup_s"] = d.setup_seconds;
+    row["dense_steps"] = static_cast<double>(d.steps);
+    row["dense_events"] = static_cast<double>(d.events);
+  }
   return row;
 }
 
@@ -196,7 +206,7 @@ std::vector<int> parse_sizes(const std::string& s) {
   return v;
 }
 
-int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_up_to, const std::string& out) {
+int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_up_to, int dense_up_to, const std::string& out) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::string machine = machine_description();
   const double bandwidth = triad_bandwidth();
@@ -204,7 +214,8 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
   std::vector<Row> rows;
   for (int n : sizes) {
     const std::string cmd = "\"" + self + "\" --one " + std::to_string(n) + " --reps " + std::to_string(reps) +
-                            (n <= drop_up_to ? " --bdf" : "") + (n <= erk_up_to ? " --erk" : "");
+                            (n <= drop_up_to ? " --bdf" : "") + (n <= erk_up_to ? " --erk" : "") +
+                            (n <= dense_up_to ? " --dense" : "");
     std::FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) return 1;
     std::string text;
@@ -216,6 +227,7 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
     }
     Row r = parse_row(text.substr(text.find("ROW")));
     r["kstar_bound_ratio"] = r["kstar_ms"] / (1e3 * r["kstar_bytes"] / bandwidth);
+    if (r.count("dense_drop_s") && r.count("drop_bdf_s")) r["dense_speedup"] = r["dense_drop_s"] / r["drop_bdf_s"];
     rows.push_back(r);
     std::printf("%4d x %-4d %9.0f DOFs  assembly %8.2f ms  factor %9.2f ms  K* %8.3f ms (%.2fx bound)  drop bdf %s s\n", n, n,
                 r["dofs"], r["assembly_ms"], r["factor_ms"], r["kstar_ms"], r["kstar_bound_ratio"],
@@ -227,7 +239,8 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
       "n",           "nodes",           "dofs",           "massed",        "pads",         "nnz_L",
       "assembly_ms", "assembly_1t_ms",  "factor_ms",      "kstar_ms",      "kstar_1t_ms",  "kstar_bytes",
       "kstar_bound_ratio", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "bdf_steps", "bdf_events",
-      "bdf_rhs", "bdf_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib"};
+      "bdf_rhs", "bdf_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib", "dense_setup_s", "dense_drop_s", "dense_steps", "dense_events",
+      "dense_speedup"};
   std::filesystem::create_directories(out);
   std::ofstream csv(std::filesystem::path(out) / "scaling.csv");
   for (std::size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
@@ -264,6 +277,17 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
                   bdf.c_str(), erk.c_str(), get("peak_rss_mib"));
     md << line;
   }
+  md << "\nThe report's method (explicit K22⁻¹, dense K*, dense Newton matrices) on the same bdf run:\n\n"
+     << "| grid | massed DOFs | dense set-up s | dense drop s (steps, stop events) | dropgrid bdf drop s (steps) | dense / dropgrid |\n"
+     << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const Row& r : rows) {
+    if (!r.count("dense_drop_s")) continue;
+    std::snprintf(line, sizeof line, "| %.0f x %.0f | %.0f | %.3g | %.3g (%.0f, %.0f) | %.3g (%.0f) | %.1f |\n", r.at("n"), r.at("n"),
+                  r.at("massed"), r.at("dense_setup_s"), r.at("dense_drop_s"), r.at("dense_steps"), r.at("dense_events"),
+                  r.count("drop_bdf_s") ? r.at("drop_bdf_s") : -1.0, r.count("bdf_steps") ? r.at("bdf_steps") : -1.0,
+                  r.count("dense_speedup") ? r.at("dense_speedup") : -1.0);
+    md << line;
+  }
   md << "\nGrowth exponents p (time ~ DOFs^p, least squares over the sizes with 1e4 to 1.1e6 DOFs):\n\n";
   for (const char* c : {"assembly_ms", "factor_ms", "kstar_ms", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "drop_erk_s",
                         "peak_rss_mib"}) {
@@ -287,8 +311,8 @@ int main(int argc, char** argv) {
   using namespace dropgrid;
   enable_huge_pages(argc, argv);
   std::vector<int> sizes = {10, 32, 58, 100, 180, 316, 450, 584};
-  int reps = 3, one = 0, drop_up_to = 584, erk_up_to = 316;
-  bool bdf = false, erk = false;
+  int reps = 3, one = 0, drop_up_to = 584, erk_up_to = 316, dense_up_to = 58;
+  bool bdf = false, erk = false, dense = false;
   std::string out = "scaling";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -297,21 +321,24 @@ int main(int argc, char** argv) {
     else if (a == "--reps") reps = std::max(1, std::atoi(next().c_str()));
     else if (a == "--drop-up-to") drop_up_to = std::atoi(next().c_str());
     else if (a == "--erk-up-to") erk_up_to = std::atoi(next().c_str());
+    else if (a == "--dense-up-to") dense_up_to = std::atoi(next().c_str());
+    else if (a == "--dense") dense = true;
     else if (a == "--out") out = next();
     else if (a == "--one") one = std::atoi(next().c_str());
     else if (a == "--bdf") bdf = true;
     else if (a == "--erk") erk = true;
     else {
-      std::fprintf(stderr, "usage: bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--out DIR]\n");
+      std::fprintf(stderr, "usage: bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] "
+                           "[--dense-up-to N] [--out DIR]\n");
       return 2;
     }
   }
   if (one > 0) {
-    const bench::Row r = bench::measure(one, reps, bdf, erk);
+    const bench::Row r = bench::measure(one, reps, bdf, erk, dense);
     std::printf("ROW");
     for (const auto& [k, v] : r) std::printf(" %s=%.9g", k.c_str(), v);
     std::printf("\n");
     return 0;
   }
-  return bench::run_parent(sizes, reps, drop_up_to, erk_up_to, out);
+  return bench::run_parent(sizes, reps, drop_up_to, erk_up_to, dense_up_to, out);
 }
