@@ -59,12 +59,14 @@ int run_report(const ReportArgs& args);
 
 #include "core/grid_generator.hpp"
 #include "core/ladder_generator.hpp"
+#include "core/platform_generator.hpp"
 
 namespace dropgrid::app {
 
 struct GenerateArgs {
   GridSpec grid;
   LadderSpec ladder;
+  PlatformSpec platform;
   std::string out;
   std::string name;
   double t_end = 0.02, output_interval = 1e-3;
@@ -75,5 +77,6 @@ struct GenerateArgs {
 
 int run_generate_grid(const GenerateArgs& args);
 int run_generate_ladder(const GenerateArgs& args);
+int run_generate_platform(const GenerateArgs& args);
 
 }  // namespace dropgrid::app

@@ -88,41 +88,74 @@ int main(int argc, char** argv) {
       "ladder", "a truck ladder frame: two rails, cross members, engine, cab and cargo weights, axles with wheels on "
                 "springs, pads under the rails sized by the report's rule F = W (G + 1)");
   common(ladder_cmd);
-  LadderSpec& L = gen.ladder;
-  ladder_cmd->add_option("--length", L.length, "rail length in in (default 170)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--width", L.width, "distance between the rails in in (default 34)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--node-spacing", L.node_spacing, "rail node spacing in in (default 10)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--rail-I", L.rail_I, "rail I in in^4 (default 11)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--rail-J", L.rail_J, "rail J in in^4 (default 0.08)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--cross-I", L.cross_I, "cross member I in in^4 (default 2)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--cross-J", L.cross_J, "cross member J in in^4 (default 0.05)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--rail-weight", L.rail_weight_per_in, "weight of each rail per in, lbf/in (default 0.75)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--cross-stations", L.cross_stations, "x of the cross members, comma-separated (default: ends, axles, mid)")
-      ->delimiter(',');
-  ladder_cmd->add_option("--engine", L.engine_weight, "engine and transmission weight in lbf (default 1100)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--engine-from", L.engine_from, "engine span start x in in (default 10)");
-  ladder_cmd->add_option("--engine-to", L.engine_to, "engine span end x in in (default 50)");
-  ladder_cmd->add_option("--cab", L.cab_weight, "cab weight in lbf (default 800)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--cab-from", L.cab_from, "cab span start x in in (default 50)");
-  ladder_cmd->add_option("--cab-to", L.cab_to, "cab span end x in in (default 90)");
-  ladder_cmd->add_option("--cargo", L.cargo_weight, "body and payload weight in lbf (default 2100)")->check(CLI::NonNegativeNumber);
-  ladder_cmd->add_option("--cargo-from", L.cargo_from, "cargo span start x in in (default 95)");
-  ladder_cmd->add_option("--cargo-to", L.cargo_to, "cargo span end x in in (default 170)");
-  ladder_cmd->add_option("--front-axle", L.front_axle, "front axle x in in (default 24)");
-  ladder_cmd->add_option("--rear-axle", L.rear_axle, "rear axle x in in (default 136)");
-  ladder_cmd->add_option("--front-axle-weight", L.front_axle_weight, "front axle with wheels, lbf (default 450)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--rear-axle-weight", L.rear_axle_weight, "rear axle with wheels, lbf (default 550)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--wheel-spring", L.wheel_spring, "spring rate per wheel (suspension and tyre), lbf/in (default 400)")
-      ->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--pad-every", L.pad_every, "a pad under every k-th rail node, ends included (default 1)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--design-g", L.design_g, "design deceleration G of the report's rule (default 12)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_flag("--wheel-pads,!--no-wheel-pads", L.wheel_pads, "pads under the wheels too (default; --no-wheel-pads: "
+  // The vehicle of `generate ladder` and `generate platform`.
+  auto vehicle_options = [](CLI::App* c, LadderSpec& L) {
+    c->add_option("--length", L.length, "rail length in in (default 170)")->check(CLI::PositiveNumber);
+    c->add_option("--width", L.width, "distance between the rails in in (default 34)")->check(CLI::PositiveNumber);
+    c->add_option("--node-spacing", L.node_spacing, "rail node spacing in in (default 10)")->check(CLI::PositiveNumber);
+    c->add_option("--rail-I", L.rail_I, "rail I in in^4 (default 11)")->check(CLI::PositiveNumber);
+    c->add_option("--rail-J", L.rail_J, "rail J in in^4 (default 0.08)")->check(CLI::NonNegativeNumber);
+    c->add_option("--cross-I", L.cross_I, "cross member I in in^4 (default 2)")->check(CLI::PositiveNumber);
+    c->add_option("--cross-J", L.cross_J, "cross member J in in^4 (default 0.05)")->check(CLI::NonNegativeNumber);
+    c->add_option("--rail-weight", L.rail_weight_per_in, "weight of each rail per in, lbf/in (default 0.75)")->check(CLI::NonNegativeNumber);
+    c->add_option("--cross-stations", L.cross_stations, "x of the cross members, comma-separated (default: ends, axles, mid)")
+        ->delimiter(',');
+    c->add_option("--engine", L.engine_weight, "engine and transmission weight in lbf (default 1100)")->check(CLI::NonNegativeNumber);
+    c->add_option("--engine-from", L.engine_from, "engine span start x in in (default 10)");
+    c->add_option("--engine-to", L.engine_to, "engine span end x in in (default 50)");
+    c->add_option("--cab", L.cab_weight, "cab weight in lbf (default 800)")->check(CLI::NonNegativeNumber);
+    c->add_option("--cab-from", L.cab_from, "cab span start x in in (default 50)");
+    c->add_option("--cab-to", L.cab_to, "cab span end x in in (default 90)");
+    c->add_option("--cargo", L.cargo_weight, "body and payload weight in lbf (default 2100)")->check(CLI::NonNegativeNumber);
+    c->add_option("--cargo-from", L.cargo_from, "cargo span start x in in (default 95)");
+    c->add_option("--cargo-to", L.cargo_to, "cargo span end x in in (default 170)");
+    c->add_option("--front-axle", L.front_axle, "front axle x in in (default 24)");
+    c->add_option("--rear-axle", L.rear_axle, "rear axle x in in (default 136)");
+    c->add_option("--front-axle-weight", L.front_axle_weight, "front axle with wheels, lbf (default 450)")->check(CLI::PositiveNumber);
+    c->add_option("--rear-axle-weight", L.rear_axle_weight, "rear axle with wheels, lbf (default 550)")->check(CLI::PositiveNumber);
+    c->add_option("--wheel-spring", L.wheel_spring, "spring rate per wheel (suspension and tyre), lbf/in (default 400)")
+        ->check(CLI::PositiveNumber);
+  };
+  vehicle_options(ladder_cmd, gen.ladder);
+  {
+    LadderSpec& L = gen.ladder;
+    ladder_cmd->add_option("--pad-every", L.pad_every, "a pad under every k-th rail node, ends included (default 1)")->check(CLI::PositiveNumber);
+    ladder_cmd->add_option("--design-g", L.design_g, "design deceleration G of the report's rule (default 12)")->check(CLI::PositiveNumber);
+    ladder_cmd->add_flag("--wheel-pads,!--no-wheel-pads", L.wheel_pads, "pads under the wheels too (default; --no-wheel-pads: "
                                                                        "the wheels' weight goes to the rail pad at the axle)");
-  ladder_cmd->add_option("--honeycomb-stress", L.honeycomb_stress, "honeycomb stacks of this plateau stress in psi (default: constant-force pads)")
+    ladder_cmd->add_option("--honeycomb-stress", L.honeycomb_stress, "honeycomb stacks of this plateau stress in psi (default: constant-force pads)")
+        ->check(CLI::PositiveNumber);
+    ladder_cmd->add_option("--honeycomb-modulus", L.honeycomb_modulus, "honeycomb modulus in psi (default 1500)")->check(CLI::PositiveNumber);
+    ladder_cmd->add_option("--pad-thickness", L.pad_thickness, "honeycomb thickness in in (default 3)")->check(CLI::PositiveNumber);
+    ladder_cmd->add_option("--drop-height", L.drop_height, "free-fall height in in (default 18)")->check(CLI::NonNegativeNumber);
+  }
+
+  CLI::App* platform_cmd = generate_cmd->add_subcommand(
+      "platform", "a ladder-frame vehicle on an airdrop platform (a grid of its own), joined by tie-down springs and its tyres; "
+                  "pads under the platform sized by the report's rule F = W (G + 1)");
+  common(platform_cmd);
+  vehicle_options(platform_cmd, gen.platform.vehicle);
+  PlatformSpec& P = gen.platform;
+  platform_cmd->add_option("--platform-length", P.length, "platform length in in (default 216)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-width", P.width, "platform width in in (default 108)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-spacing", P.spacing, "platform node spacing in in (default 12)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-E", P.E, "platform Young's modulus in psi (default 10e6, aluminium)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-G", P.G, "platform shear modulus in psi (default 3.8e6)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-I", P.I, "platform members' I in in^4 (default 4)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--platform-J", P.J, "platform members' J in in^4 (default 2)")->check(CLI::NonNegativeNumber);
+  platform_cmd->add_option("--platform-node-weight", P.node_weight, "platform weight at every node in lbf (default 15)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--tie-down-k", P.tie_down_k, "stiffness of each tie-down in lbf/in (default 20000)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--tie-down-stations", P.tie_down_stations, "x on the rails of the tie-downs, comma-separated "
+                                                                        "(default: the rail ends and both axles)")
+      ->delimiter(',');
+  platform_cmd->add_option("--tyre-k", P.tyre_k, "stiffness of each tyre on the platform in lbf/in (default 1500)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--pad-every", P.pad_every, "a pad under every k-th platform node in x and y (default 3)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--design-g", P.design_g, "design deceleration G of the report's rule (default 12)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--drop-height", P.drop_height, "free-fall height in in (default 18)")->check(CLI::NonNegativeNumber);
+  platform_cmd->add_option("--honeycomb-stress", P.honeycomb_stress, "honeycomb stacks of this plateau stress in psi (default: constant-force pads)")
       ->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--honeycomb-modulus", L.honeycomb_modulus, "honeycomb modulus in psi (default 1500)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--pad-thickness", L.pad_thickness, "honeycomb thickness in in (default 3)")->check(CLI::PositiveNumber);
-  ladder_cmd->add_option("--drop-height", L.drop_height, "free-fall height in in (default 18)")->check(CLI::NonNegativeNumber);
+  platform_cmd->add_option("--honeycomb-modulus", P.honeycomb_modulus, "honeycomb modulus in psi (default 1500)")->check(CLI::PositiveNumber);
+  platform_cmd->add_option("--pad-thickness", P.pad_thickness, "honeycomb thickness in in (default 3)")->check(CLI::PositiveNumber);
 
   try {
     cli.parse(argc, argv);
@@ -137,6 +170,7 @@ int main(int argc, char** argv) {
     if (*report_cmd) return app::run_report(report);
     if (*grid_cmd) return app::run_generate_grid(gen);
     if (*ladder_cmd) return app::run_generate_ladder(gen);
+    if (*platform_cmd) return app::run_generate_platform(gen);
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
     return 1;

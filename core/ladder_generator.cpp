@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/report_rule_pads.hpp"
+
 namespace dropgrid {
 namespace {
 
@@ -114,27 +116,9 @@ Model make_ladder_model(const LadderSpec& s) {
       else
         share(axle_station[axle], [&](int p, double f) { tributary[static_cast<std::size_t>(rail(side, p))] += f * w; });
     }
-  if (s.honeycomb_stress > 0) {
-    CushionMaterial c;
-    c.name = "honeycomb";
-    c.stress = s.honeycomb_stress;
-    c.modulus = s.honeycomb_modulus;
-    c.densification_strain = s.densification_strain;
-    m.cushion_materials.push_back(c);
-  }
-  auto add_pad = [&](int node) {
-    Cushion c;
-    c.node = node;
-    const double f = tributary[static_cast<std::size_t>(node)] * (s.design_g + 1);
-    if (s.honeycomb_stress > 0) {
-      c.material = 0;
-      c.area = f / s.honeycomb_stress;
-      c.thickness = s.pad_thickness;
-    } else {
-      c.force = f;
-    }
-    m.cushions.push_back(c);
-  };
+  const PadSizing sizing{s.design_g, s.honeycomb_stress, s.honeycomb_modulus, s.densification_strain, s.pad_thickness};
+  const int material = add_pad_material(m, sizing);
+  auto add_pad = [&](int node) { m.cushions.push_back(report_rule_pad(node, tributary[static_cast<std::size_t>(node)], sizing, material)); };
   for (int side = 0; side < 2; ++side)
     for (int p : pad_stations) add_pad(rail(side, p));
   if (s.wheel_pads)

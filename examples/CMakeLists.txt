@@ -21,3 +21,9 @@ add_test(NAME example.truck
          COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/truck/truck.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/truck)
 set_tests_properties(example.truck PROPERTIES LABELS example
   PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
+
+add_test(NAME example.airdrop_platform
+         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/airdrop_platform/platform_truck.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/airdrop_platform)
+set_tests_properties(example.airdrop_platform PROPERTIES LABELS example
+  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")

@@ -7,6 +7,7 @@
 #include "core/drop_simulation.hpp"
 #include "core/grid_generator.hpp"
 #include "core/ladder_generator.hpp"
+#include "core/platform_generator.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
 
@@ -131,6 +132,23 @@ TEST(LadderGenerator, PadsInProportionToWeightDecelerateEveryMassAtTheDesignG) {
     EXPECT_NEAR(*pad.stop_time, v0 / (s.design_g * g), 1e-8);
   }
   for (const MemberPeaks& mp : r.members) EXPECT_LT(mp.max_moment, 1e-3) << mp.a_id << "-" << mp.b_id;
+}
+
+TEST(PlatformGenerator, CarriesTheVehicleAndSizesThePadsForBoth) {
+  PlatformSpec s;
+  const Model m = make_platform_model(s);
+  // Platform 19 x 10 nodes of 15 lbf, and the default ladder vehicle (see above).
+  const double vehicle = 2 * 0.75 * 170 + 1100 + 800 + 2100 + 450 + 550, platform = 19 * 10 * 15.0;
+  EXPECT_NEAR(total_weight(m), vehicle + platform, 1e-9 * vehicle);
+  EXPECT_NEAR(total_pad_force(m), (s.design_g + 1) * (vehicle + platform), 1e-8 * vehicle);
+  EXPECT_EQ(m.cushions.size(), 7u * 4u);  // columns 0, 3, ..., 18 and rows 0, 3, 6, 9
+  // 4 suspension springs, 8 tie-downs (rail ends and axles, both rails), 4 tyres.
+  ASSERT_EQ(m.springs.size(), 16u);
+  for (const Cushion& c : m.cushions) EXPECT_GE(m.nodes[static_cast<std::size_t>(c.node)].id, 5001);
+  expect_same_model(m, read_model_text(model_yaml(m), "platform.yaml").model);
+  PlatformSpec too_small;
+  too_small.length = 100;
+  EXPECT_THROW(make_platform_model(too_small), std::invalid_argument);
 }
 
 TEST(LadderGenerator, RejectsFramesThatCannotBe) {
