@@ -11,6 +11,7 @@
 #include "core/blas_threads.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "core/supernodal_solve.hpp"
 
 namespace dropgrid {
 
@@ -185,6 +186,21 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
     } else {
       xm.noalias() = dense_inverse_ * bm;
     }
+    return;
+  }
+  const cholmod_factor* f = impl_->factor;
+  if (f->is_super && !getenv("DG_CHOLMOD_SOLVE")) {
+    if (x != b) std::memcpy(x, b, sizeof(double) * static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));
+    SupernodalView v;
+    v.n = n_;
+    v.nsuper = static_cast<int>(f->nsuper);
+    v.super = static_cast<const int*>(f->super);
+    v.pi = static_cast<const int*>(f->pi);
+    v.px = static_cast<const int*>(f->px);
+    v.s = static_cast<const int*>(f->s);
+    v.x = static_cast<const double*>(f->x);
+    v.perm = static_cast<const int*>(f->Perm);
+    supernodal_solve(v, x, ncols, solve_work_);
     return;
   }
   cholmod_dense rhs{};

@@ -98,6 +98,7 @@ class SparseCholesky {
   Eigen::MatrixXd dense_l_;        // dense path: L (lower triangle) of A = L Lᵀ
   Eigen::MatrixXd dense_inverse_;  // and A⁻¹, which the solves apply
   std::vector<double> dense_work_; // solve scratch for x == b
+  std::vector<double> solve_work_;  // supernodal solve scratch
 };
 
 }  // namespace dropgrid
