@@ -23,7 +23,7 @@ namespace {
 Model grid(int n) { return make_grid_model({.nx = n, .ny = n}); }
 
 void report_factor(benchmark::State& state, const StructuralSystem& s) {
-  const SparseCholesky& f = const_cast<StructuralSystem&>(s).condensed().k22_factor();
+  const BlockCholesky& f = const_cast<StructuralSystem&>(s).condensed().k22_factor();
   state.counters["dofs"] = s.dofs().n_active();
   state.counters["nnz_L"] = static_cast<double>(f.factor_nonzeros());
   state.counters["factor_MiB"] = static_cast<double>(f.factor_bytes()) / (1024.0 * 1024.0);

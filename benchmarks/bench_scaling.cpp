@@ -115,11 +115,11 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool dense) {
   row["dofs"] = system.dofs().n_active();
   row["massed"] = system.n_massed();
   row["factor_ms"] = 1e3 * median_time(reps, [&] {
-    SparseCholesky f;
+    BlockCholesky f;
     f.analyze(b.k22_lower);
     if (!f.factorize(b.k22_lower).ok()) std::abort();
   });
-  const SparseCholesky& l = system.condensed().k22_factor();
+  const BlockCholesky& l = system.condensed().k22_factor();
   row["nnz_L"] = static_cast<double>(l.factor_nonzeros());
 
   Vector x = Vector::Random(system.n_massed()), y(system.n_massed());

@@ -3,7 +3,8 @@
 add_library(dropgrid_core
   model.cpp element_list.cpp dof_map.cpp parallel.cpp assembly.cpp sparse_kernels.cpp
   partitioned_matrix.cpp sparse_cholesky.cpp condensed_stiffness.cpp dense_condensation.cpp
-  structural_system.cpp supernodal_solve.cpp modal_analysis.cpp grid_generator.cpp ladder_generator.cpp platform_generator.cpp report_rule_pads.cpp blas_threads.cpp huge_pages.cpp
+  structural_system.cpp supernodal_solve.cpp block_cholesky.cpp modal_analysis.cpp grid_generator.cpp ladder_generator.cpp
+  platform_generator.cpp report_rule_pads.cpp blas_threads.cpp huge_pages.cpp
   cushion_pad.cpp drop_problem.cpp drop_simulation.cpp sundials/time_integrator.cpp sundials/vector_kernels.cpp)
 add_library(dropgrid::core ALIAS dropgrid_core)
 target_include_directories(dropgrid_core PUBLIC

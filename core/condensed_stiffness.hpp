@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "core/partitioned_matrix.hpp"
-#include "core/sparse_cholesky.hpp"
+#include "core/block_cholesky.hpp"
 
 namespace dropgrid {
 
@@ -43,7 +43,7 @@ class CondensedStiffness {
   int n1() const { return blocks_.n1(); }
   int n2() const { return blocks_.n2(); }
   const PartitionedMatrix& blocks() const { return blocks_; }
-  const SparseCholesky& k22_factor() const { return k22_; }
+  const BlockCholesky& k22_factor() const { return k22_; }
 
   /// y = K* x (x, y of length n1; must not alias).
   void apply(const double* x, double* y);
@@ -59,7 +59,7 @@ class CondensedStiffness {
 
  private:
   PartitionedMatrix blocks_;
-  SparseCholesky k22_;
+  BlockCholesky k22_;
   Vector t2_;  // scratch of length n2
 };
 

@@ -99,8 +99,8 @@ void DropProblem::update_pieces(const Vector& q2) {
   }
 }
 
-SparseCholesky& DropProblem::massless_factor() {
-  return pads_stiffen_ ? k22p_factor_ : const_cast<SparseCholesky&>(cs_->k22_factor());
+BlockCholesky& DropProblem::massless_factor() {
+  return pads_stiffen_ ? k22p_factor_ : const_cast<BlockCholesky&>(cs_->k22_factor());
 }
 
 void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
@@ -138,7 +138,7 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
       } else {  // Rayleigh's K* excludes the pads: its own massless velocities
         Vector v2_free(n2_);
         multiply_transposed(b.k12, v, v2_free.data(), -1.0, 0.0);
-        const_cast<SparseCholesky&>(cs_->k22_factor()).solve(v2_free.data(), v2_free.data());
+        const_cast<BlockCholesky&>(cs_->k22_factor()).solve(v2_free.data(), v2_free.data());
         multiply_transposed(b.k21, v2_free.data(), kv_.data(), 1.0, 1.0);
       }
     }

@@ -97,7 +97,7 @@ class DropProblem final : public OdeSystem {
   // Pads on massless nodes: the linear piece of each law at the massless displacements q2, and
   // K22' = K22 + their stiffnesses, refactored when a stiffness changed.
   void update_pieces(const Vector& q2);
-  SparseCholesky& massless_factor();
+  BlockCholesky& massless_factor();
 
   StructuralSystem* system_;
   CondensedStiffness* cs_;
@@ -111,7 +111,7 @@ class DropProblem final : public OdeSystem {
   std::vector<int> pad_eq_;
   std::vector<int> massless_pads_;                    // pads whose node is massless
   std::vector<std::pair<double, double>> piece_;      // their force F = A + s delta, per pad
-  SparseCholesky k22p_factor_;                        // K22 + the massless pads' stiffnesses
+  BlockCholesky k22p_factor_;                         // K22 + the massless pads' stiffnesses
   bool pads_stiffen_ = false;                         // some massless pad has stiffness now
   bool need_v2_;
   double initial_kinetic_ = 0;

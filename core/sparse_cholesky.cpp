@@ -189,7 +189,7 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
     return;
   }
   const cholmod_factor* f = impl_->factor;
-  if (f->is_super && !getenv("DG_CHOLMOD_SOLVE")) {
+  if (f->is_super) {
     if (x != b) std::memcpy(x, b, sizeof(double) * static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));
     SupernodalView v;
     v.n = n_;

@@ -14,6 +14,8 @@ endfunction()
 dropgrid_add_test(test_elements test_elements.cpp)
 dropgrid_add_test(test_assembly test_assembly.cpp)
 dropgrid_add_test(test_condensation test_condensation.cpp)
+dropgrid_add_test(test_block_cholesky test_block_cholesky.cpp)
+dropgrid_add_test(test_supernodal_solve test_supernodal_solve.cpp)
 dropgrid_add_test(test_modes test_modes.cpp)
 dropgrid_add_test(test_vector_kernels test_vector_kernels.cpp)
 
