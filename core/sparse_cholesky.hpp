@@ -13,6 +13,9 @@
 // solves multiply by the inverse formed from the dense factor: at this size a product is several
 // times faster than two substitutions, and its forward error is of the same order, cond(A) eps.
 //
+// Solves with a supernodal factor use dropgrid's own substitutions (core/supernodal_solve.hpp),
+// which read L once per direction for all right-hand sides; CHOLMOD's solve serves the rest.
+//
 // Not thread-safe: solve() reuses workspace owned by the object.
 #pragma once
 
