@@ -5,7 +5,7 @@ add_library(dropgrid_core
   partitioned_matrix.cpp sparse_cholesky.cpp condensed_stiffness.cpp dense_condensation.cpp
   structural_system.cpp supernodal_solve.cpp block_cholesky.cpp modal_analysis.cpp grid_generator.cpp ladder_generator.cpp
   platform_generator.cpp report_rule_pads.cpp blas_threads.cpp huge_pages.cpp
-  cushion_pad.cpp drop_problem.cpp drop_simulation.cpp sundials/time_integrator.cpp sundials/vector_kernels.cpp)
+  conjugate_gradient.cpp cushion_pad.cpp drop_problem.cpp drop_simulation.cpp sundials/time_integrator.cpp sundials/vector_kernels.cpp)
 add_library(dropgrid::core ALIAS dropgrid_core)
 target_include_directories(dropgrid_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dropgrid>)

@@ -1,8 +1,10 @@
 #include "core/drop_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/assembly.hpp"
+#include "core/conjugate_gradient.hpp"
 #include "core/error.hpp"
 #include "core/sparse_kernels.hpp"
 
@@ -57,7 +59,21 @@ DropProblem::DropProblem(StructuralSystem& system)
   cv_.resize(n1_);
   x2_.resize(n2_, 2);
   newton_rhs_.resize(dofs.n_active());
+  newton_kt_ = Vector::Zero(n1_);
   pad_delta_.assign(pads_.size(), 0.0);
+
+  // Gershgorin bounds of M*^-1/2 X M*^-1/2 for X = K11 and C_d (both stored whole).
+  auto gershgorin = [&](const SparseMatrix& x) {
+    double g = 0;
+    for (int j = 0; j < x.outerSize(); ++j) {
+      double s = 0;
+      for (SparseMatrix::InnerIterator it(x, j); it; ++it) s += std::abs(it.value()) / std::sqrt(m_(it.row()) * m_(j));
+      g = std::max(g, s);
+    }
+    return g;
+  };
+  gershgorin_k_ = gershgorin(cs_->blocks().k11);
+  if (has_dashpots_) gershgorin_c_ = gershgorin(c_d_);
 }
 
 void DropProblem::total_force(const double* q, Vector& f) const {
@@ -300,18 +316,72 @@ double DropProblem::strain_energy(const Vector& u) const {
   return 0.5 * s;
 }
 
+void DropProblem::pad_tangents(Vector& kt) const {
+  kt.setZero(n1_);
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) kt(pad_eq_[p]) += pads_[p].tangent(pad_delta_[p]);
+}
+
+void DropProblem::apply_condensed(const double* x, double* y) {
+  const PartitionedMatrix& b = cs_->blocks();
+  multiply_transposed(b.k11, x, y);
+  if (n2_ == 0) return;
+  cg_t2_.resize(n2_);
+  multiply_transposed(b.k12, x, cg_t2_.data());  // K21 x
+  massless_factor().solve(cg_t2_.data(), cg_t2_.data());
+  multiply_transposed(b.k21, cg_t2_.data(), y, -1.0, 1.0);
+}
+
+double DropProblem::newton_condition_bound(double gamma) const {
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  double kt_max = 0;
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) kt_max = std::max(kt_max, pads_[p].tangent(pad_delta_[p]) / m_(pad_eq_[p]));
+  return 1 + (c * gershgorin_k_ + gamma * gershgorin_c_ + gamma * gamma * kt_max) / a;
+}
+
+bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* x) {
+  if (cg_iteration_bound(newton_condition_bound(gamma), kIterativeTolerance) > kIterativeMaxIterations) return false;
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  pad_tangents(cg_kt_);
+  const Eigen::Map<const Vector> bq(b, n1_), bv(b + n1_, n1_);
+  // S x_v = M b_v - gamma (K* + Kt) b_q; the b_q part vanishes once Newton has met q' = v.
+  cg_rhs_ = m_.cwiseProduct(bv);
+  if (bq.cwiseAbs().maxCoeff() > 0) {
+    cg_x_.resize(n1_);
+    apply_condensed(b, cg_x_.data());
+    cg_rhs_ -= gamma * (cg_x_ + cg_kt_.cwiseProduct(bq));
+  }
+  const Vector inv_diag = (a * m_).cwiseInverse();
+  auto apply = [&](const double* p, double* y) {
+    apply_condensed(p, y);
+    const Eigen::Map<const Vector> pv(p, n1_);
+    Eigen::Map<Vector> yv(y, n1_);
+    yv = c * yv + (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
+    if (has_dashpots_) multiply_transposed(c_d_, p, y, gamma, 1.0);
+  };
+  const CgResult r = conjugate_gradient(apply, inv_diag, cg_rhs_, cg_x_, kIterativeTolerance, kIterativeMaxIterations + 4);
+  cg_iterations_ += r.iterations;
+  if (!r.converged) return false;
+  for (int i = 0; i < n1_; ++i) {
+    x[n1_ + i] = cg_x_(i);
+    x[i] = b[i] + gamma * cg_x_(i);
+  }
+  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+  return true;
+}
+
 bool DropProblem::newton_setup(double gamma) {
   const double a = 1 + gamma * alpha_;
   const double c = gamma * beta_ + gamma * gamma;
   SparseMatrix m = a * system_->mass_lower() + gamma * system_->damping_lower() + c * system_->stiffness_lower();
   m.makeCompressed();
   // Pads stiffen the massed DOF they sit on by their tangent dF/d(delta) (delta = -w).
-  for (std::size_t p = 0; p < pads_.size(); ++p) {
-    const int eq = pad_eq_[p];
-    if (eq >= n1_) continue;
-    const double kt = pads_[p].tangent(pad_delta_[p]);
-    if (kt != 0) m.coeffRef(eq, eq) += gamma * gamma * kt;
-  }
+  pad_tangents(newton_kt_);
+  for (int i = 0; i < n1_; ++i)
+    if (newton_kt_(i) != 0) m.coeffRef(i, i) += gamma * gamma * newton_kt_(i);
   for (int p : massless_pads_) {
     const int eq = pad_eq_[static_cast<std::size_t>(p)];
     const double kt = piece_[static_cast<std::size_t>(p)].second;
@@ -331,7 +401,7 @@ void DropProblem::newton_solve(const double* b, double* x) {
   const double* bv = b + n1_;
   // r1 = M b_v - gamma K11 b_q;  r2 = -gamma K21 b_q
   multiply_transposed(blk.k11, bq, newton_rhs_.data(), -gamma_, 0.0);
-  for (int i = 0; i < n1_; ++i) newton_rhs_(i) += m_(i) * bv[i];
+  for (int i = 0; i < n1_; ++i) newton_rhs_(i) += m_(i) * bv[i] - gamma_ * newton_kt_(i) * bq[i];
   if (n2_ > 0) multiply_transposed(blk.k12, bq, newton_rhs_.data() + n1_, -gamma_, 0.0);
   newton_factor_.solve(newton_rhs_.data(), newton_rhs_.data());
   for (int i = 0; i < n1_; ++i) {

@@ -25,7 +25,18 @@
 // and a M* + gamma C_d + c K* is the Schur complement of the sparse matrix
 //   A = [a M* + gamma C_d + c K11, c K12; c K21, c K22],
 // so x_v comes from one CHOLMOD solve A [x_v; y] = [M* b_v - gamma K11 b_q; -gamma K21 b_q]
-// (symbolic analysis once, numeric factorization at each newton_setup).
+// (symbolic analysis once, numeric factorization at each newton_setup). Pads on massed DOFs add
+// their tangents Kt: gamma² Kt to the matrix and -gamma Kt b_q to the right-hand side.
+//
+// Small steps need no factorization at all: S = a M* + gamma C_d + c K* + gamma² Kt is then
+// close to its mass term, and conjugate gradients preconditioned by a M* solve it in a few K*
+// applications (newton_solve_iterative). Its condition number is at most 1 + lambda/a with
+//   lambda >= lambda_max(M*^-1/2 (gamma C_d + c K* + gamma² Kt) M*^-1/2),
+// bounded by Gershgorin's theorem on K11 (K* = K11 - K12 K22⁻¹ K21 <= K11) and C_d, row by row
+// once at construction, so the number of iterations is known before starting; beyond
+// kIterativeMaxIterations the integrator's factorization is used instead. (With Rayleigh beta
+// and pads on massless nodes, beta's term uses the padded K* too: a modified-Newton matrix,
+// as the frozen matrix of the direct path is.)
 #pragma once
 
 #include <vector>
@@ -63,6 +74,18 @@ class DropProblem final : public OdeSystem {
   void roots(double t, const double* y, double* g) override;
   bool newton_setup(double gamma) override;
   void newton_solve(const double* b, double* x) override;
+  bool newton_solve_iterative(double gamma, const double* b, double* x) override;
+
+  /// Largest number of conjugate-gradient iterations newton_solve_iterative accepts (as
+  /// predicted from its bound); one iteration costs about one K* application.
+  static constexpr int kIterativeMaxIterations = 12;
+  /// Relative residual (preconditioned norm) at which its iterations stop.
+  static constexpr double kIterativeTolerance = 1e-10;
+  /// Conjugate-gradient iterations of newton_solve_iterative so far.
+  long cg_iterations() const { return cg_iterations_; }
+  /// The bound on the condition number of the Newton system at gamma (see above), for the
+  /// current pad tangents.
+  double newton_condition_bound(double gamma) const;
 
   /// State at t = 0 (pads in contact start; massless DOFs jump to equilibrium) and its events.
   Vector start(std::vector<PadEvent>& events);
@@ -98,6 +121,10 @@ class DropProblem final : public OdeSystem {
   // K22' = K22 + their stiffnesses, refactored when a stiffness changed.
   void update_pieces(const Vector& q2);
   BlockCholesky& massless_factor();
+  // y = K*' x with the current massless factor (K22 with the massless pads' stiffnesses).
+  void apply_condensed(const double* x, double* y);
+  // Tangents of the pads on massed DOFs at the last right-hand side, as a diagonal (n1).
+  void pad_tangents(Vector& kt) const;
 
   StructuralSystem* system_;
   CondensedStiffness* cs_;
@@ -128,6 +155,12 @@ class DropProblem final : public OdeSystem {
   double gamma_ = 0;
   Vector newton_rhs_;
   std::vector<double> pad_delta_;  // compressions at the last right-hand side (Newton tangents)
+  Vector newton_kt_;               // pad tangents in the factored matrix
+
+  // Iterative Newton solves
+  double gershgorin_k_ = 0, gershgorin_c_ = 0;  // max_i sum_j |X_ij| / sqrt(m_i m_j), X = K11, C_d
+  long cg_iterations_ = 0;
+  Vector cg_kt_, cg_rhs_, cg_x_, cg_t2_;
 };
 
 }  // namespace dropgrid

@@ -203,6 +203,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   io.h = an.h;
   io.t_stop = an.t_end;
   io.max_steps = an.max_steps;
+  io.iterative_newton = an.newton_solver == NewtonSolver::automatic;
   TimeIntegrator integ(problem, io, 0.0, y);
   double t = 0;
   try {
@@ -252,6 +253,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   }
   result.t_reached = t;
   result.stats = integ.stats();
+  result.stats.linear_iterations = problem.cg_iterations();
 
   // Energy balance at the end (or where the run stopped).
   problem.rhs(t, y.data(), ydot.data());

@@ -31,4 +31,8 @@ const char* cushion_law_name(CushionLaw law) {
   return law == CushionLaw::report ? "report" : "elastic_plastic";
 }
 
+const char* newton_solver_name(NewtonSolver solver) {
+  return solver == NewtonSolver::automatic ? "auto" : "direct";
+}
+
 }  // namespace dropgrid

@@ -15,6 +15,10 @@ namespace dropgrid {
 enum class UnitSystem { ips, si };
 enum class CushionLaw { report, elastic_plastic };
 enum class Integrator { bdf, adams, erk, rk4 };
+/// How bdf/adams solve their Newton systems: `automatic` by conjugate gradients without a
+/// factorization where the step is small enough for it to pay, else by CHOLMOD; `direct` always
+/// by CHOLMOD.
+enum class NewtonSolver { automatic, direct };
 
 struct Node {
   int id = 0;
@@ -94,6 +98,7 @@ struct Analysis {
   std::optional<double> h;
   CushionLaw cushion_law = CushionLaw::report;
   long max_steps = 0;  // integrator steps allowed in all (0 = no limit); dropgrid's extension
+  NewtonSolver newton_solver = NewtonSolver::automatic;  // dropgrid's extension
 };
 
 struct Model {
@@ -129,5 +134,6 @@ double standard_gravity(UnitSystem units);
 const char* unit_system_name(UnitSystem units);
 const char* integrator_name(Integrator integrator);
 const char* cushion_law_name(CushionLaw law);
+const char* newton_solver_name(NewtonSolver solver);
 
 }  // namespace dropgrid

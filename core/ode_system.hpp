@@ -3,7 +3,9 @@
 // All callbacks may throw; integrator adapters catch, return SUNDIALS's failure code and rethrow
 // after the integrator returns. Newton support (for implicit methods) solves
 // (I - gamma J) x = b with the problem's own factorization: newton_setup() is called when the
-// integrator wants a new matrix, newton_solve() for each Newton iteration.
+// integrator wants a new matrix, newton_solve() for each Newton iteration. A problem may also
+// offer newton_solve_iterative(), which solves at the integrator's current gamma without any
+// matrix; the integrator asks it first and uses the matrix only where it declines.
 #pragma once
 
 namespace dropgrid {
@@ -19,6 +21,9 @@ class OdeSystem {
   /// Returns false when the matrix could not be factored (the integrator retries smaller).
   virtual bool newton_setup(double gamma) = 0;
   virtual void newton_solve(const double* b, double* x) = 0;
+  /// Solves (I - gamma J) x = b without newton_setup's matrix, or returns false (x untouched)
+  /// when that would not pay at this gamma.
+  virtual bool newton_solve_iterative(double /*gamma*/, const double* /*b*/, double* /*x*/) { return false; }
 };
 
 }  // namespace dropgrid

@@ -80,13 +80,15 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
                 {"masses", m.masses.size()},       {"cushions", m.cushions.size()},
                 {"impact_velocity", m.drop.velocity}, {"t_end", m.analysis.t_end},
                 {"output_interval", m.analysis.output_interval}, {"rtol", m.analysis.rtol},
-                {"cushion_law", cushion_law_name(m.analysis.cushion_law)}};
+                {"cushion_law", cushion_law_name(m.analysis.cushion_law)},
+                {"newton_solver", newton_solver_name(m.analysis.newton_solver)}};
   s["complete"] = r.complete;
   if (!r.complete) s["failure"] = r.failure;
   s["t_reached"] = r.t_reached;
   s["dofs"] = {{"active", system.dofs().n_active()}, {"mass", system.n_massed()}, {"condensed", system.n_massless()}};
   s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count},
-                {"newton_setups", r.stats.newton_setups}, {"wall_time_s", r.wall_time_s}};
+                {"newton_setups", r.stats.newton_setups},
+                {"iterative_solves", r.stats.iterative_solves}, {"cg_iterations", r.stats.linear_iterations}, {"wall_time_s", r.wall_time_s}};
   json nodes = json::object();
   for (const NodePeaks& n : r.nodes)
     nodes[std::to_string(n.node_id)] = {{"peak_accel_g", n.peak_accel_g}, {"min_accel_g", n.min_accel_g},

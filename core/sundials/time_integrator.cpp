@@ -30,7 +30,7 @@ struct TimeIntegrator::Impl {
   std::string message;
   double gamma_setup = 1;
   bool have_factor = false;
-  long newton_setups = 0;
+  long newton_setups = 0, iterative_solves = 0;
   long steps_before = 0, rhs_before = 0;  // counters of earlier segments (ReInit resets them)
 
   void counters(long& steps, long& rhs_evals) const {
@@ -93,6 +93,17 @@ struct TimeIntegrator::Impl {
     Impl* s = of_ls(S);
     realtype gamma = 0;
     CVodeGetCurrentGamma(s->mem, &gamma);
+    if (s->options.iterative_newton) {
+      bool done = false;
+      if (s->guarded([&] {
+            done = s->system->newton_solve_iterative(gamma, N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x));
+          }) != 0)
+        return SUNLS_PACKAGE_FAIL_UNREC;
+      if (done) {
+        ++s->iterative_solves;
+        return SUNLS_SUCCESS;  // solved at this very gamma: no correction
+      }
+    }
     if (!s->have_factor || std::abs(gamma / s->gamma_setup - 1.0) > 0.3) {
       const int flag = s->refactor();
       if (flag != SUNLS_SUCCESS) return flag;
@@ -262,6 +273,7 @@ IntegratorStats TimeIntegrator::stats() const {
   s.steps += impl_->steps_before;
   s.rhs_evals += impl_->rhs_before;
   s.newton_setups = impl_->newton_setups;
+  s.iterative_solves = impl_->iterative_solves;
   return s;
 }
 

@@ -3,7 +3,8 @@
 // zero), dense output inside the last step, and re-initialisation after events.
 //
 //   bdf    CVODE BDF, Newton iteration; its linear solver is a matrix-embedded SUNLinearSolver
-//          that calls OdeSystem::newton_setup / newton_solve (CHOLMOD in DropProblem).
+//          that calls OdeSystem::newton_setup / newton_solve (CHOLMOD in DropProblem), after
+//          offering each system to OdeSystem::newton_solve_iterative.
 //   adams  CVODE Adams-Moulton with the same Newton solver.
 //   erk    ARKODE ERKStep, adaptive, Dormand-Prince 5(4), cubic Hermite dense output.
 //   rk4    ARKODE ERKStep with the classical Runge-Kutta table and a fixed step h.
@@ -32,10 +33,13 @@ struct IntegratorOptions {
   std::optional<double> h;  // fixed step (rk4)
   double t_stop = 0;        // never step past this time
   long max_steps = 0;       // steps allowed in all, over every restart (0 = no limit)
+  bool iterative_newton = true;  // ask OdeSystem::newton_solve_iterative first (bdf, adams)
 };
 
 struct IntegratorStats {
   long steps = 0, rhs_evals = 0, newton_setups = 0;
+  long iterative_solves = 0;  // Newton systems the OdeSystem solved without the matrix
+  long linear_iterations = 0;  // their iterations in all (filled in by the problem's owner)
 };
 
 enum class StepResult { step, root, stop };
