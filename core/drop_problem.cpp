@@ -346,6 +346,7 @@ bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* 
   const double a = 1 + gamma * alpha_;
   const double c = gamma * beta_ + gamma * gamma;
   pad_tangents(cg_kt_);
+  cg_kv_.resize(n1_);
   const Eigen::Map<const Vector> bq(b, n1_), bv(b + n1_, n1_);
   // S x_v = M b_v - gamma (K* + Kt) b_q; the b_q part vanishes once Newton has met q' = v.
   cg_rhs_ = m_.cwiseProduct(bv);
@@ -355,11 +356,19 @@ bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* 
     cg_rhs_ -= gamma * (cg_x_ + cg_kt_.cwiseProduct(bq));
   }
   const Vector inv_diag = (a * m_).cwiseInverse();
+  // Rayleigh's beta K* is the pad-free one: with stiff massless pads it is a product of its own.
+  const bool split_beta = beta_ != 0 && pads_stiffen_;
   auto apply = [&](const double* p, double* y) {
     apply_condensed(p, y);
     const Eigen::Map<const Vector> pv(p, n1_);
     Eigen::Map<Vector> yv(y, n1_);
-    yv = c * yv + (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
+    if (split_beta) {
+      cs_->apply(p, cg_kv_.data());
+      yv = gamma * gamma * yv + gamma * beta_ * cg_kv_;
+    } else {
+      yv *= c;
+    }
+    yv += (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
     if (has_dashpots_) multiply_transposed(c_d_, p, y, gamma, 1.0);
   };
   const CgResult r = conjugate_gradient(apply, inv_diag, cg_rhs_, cg_x_, kIterativeTolerance, kIterativeMaxIterations + 4);

@@ -34,9 +34,9 @@
 //   lambda >= lambda_max(M*^-1/2 (gamma C_d + c K* + gamma² Kt) M*^-1/2),
 // bounded by Gershgorin's theorem on K11 (K* = K11 - K12 K22⁻¹ K21 <= K11) and C_d, row by row
 // once at construction, so the number of iterations is known before starting; beyond
-// kIterativeMaxIterations the integrator's factorization is used instead. (With Rayleigh beta
-// and pads on massless nodes, beta's term uses the padded K* too: a modified-Newton matrix,
-// as the frozen matrix of the direct path is.)
+// kIterativeMaxIterations the integrator's factorization is used instead. Unlike the
+// factored matrix it is exact also with Rayleigh beta and stiff massless pads: beta's K* is then
+// the pad-free one, applied separately.
 #pragma once
 
 #include <vector>
@@ -160,7 +160,7 @@ class DropProblem final : public OdeSystem {
   // Iterative Newton solves
   double gershgorin_k_ = 0, gershgorin_c_ = 0;  // max_i sum_j |X_ij| / sqrt(m_i m_j), X = K11, C_d
   long cg_iterations_ = 0;
-  Vector cg_kt_, cg_rhs_, cg_x_, cg_t2_;
+  Vector cg_kt_, cg_rhs_, cg_x_, cg_t2_, cg_kv_;
 };
 
 }  // namespace dropgrid
