@@ -1,7 +1,8 @@
 // Scaling benchmark (issue 4): square grids of the "grid" family (12 in spacing, 10 lbf per node,
 // report pads at every 4th node) from 10 x 10 to 584 x 584 nodes (1.02 million DOFs).
 //
-//   bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--dense-up-to N] [--out DIR]
+//   bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] [--direct-up-to N]
+//                 [--spread-up-to N] [--dense-up-to N] [--out DIR]
 //
 // Each size runs in a child process of its own (so that its peak memory is its own), which
 // measures, with medians of R repetitions where a column is cheap enough to repeat:
@@ -12,7 +13,12 @@
 //                 through memory once at the machine's triad bandwidth
 //   newton        one numeric factorization of the Newton matrix, one Newton solve
 //   drop          a 20 ms drop with bdf (sizes up to --drop-up-to nodes per side) and erk
-//                 (up to --erk-up-to), with steps, events and right-hand sides
+//                 (up to --erk-up-to), with steps, events, restarts, right-hand sides, Newton
+//                 factorizations and CG solves; up to --direct-up-to the bdf drop again with
+//                 newton_solver `direct` (CHOLMOD for every Newton system), and up to
+//                 --spread-up-to two 40-ms drops past every pad's stop: the family, and with
+//                 pad forces spread by +-5 % (every pad stops at its own time: the worst case
+//                 for events)
 //   peak memory   of the child process
 //   dense         the report's method (benchmarks/dense_baseline.hpp) on the same bdf run, up to
 //                 --dense-up-to nodes per side
@@ -23,6 +29,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -77,8 +84,16 @@ double median_fast(int reps, const std::function<void()>& f) {
          per_batch;
 }
 
-Model grid_model(int n) {
+// spread > 0: each pad's crush force times 1 + spread * u, u in [-1, 1] from a fixed sequence,
+// so that every pad stops at a time of its own (the family's symmetric pads stop in groups).
+Model grid_model(int n, double spread = 0) {
   Model m = make_grid_model({.nx = n, .ny = n, .pad_every = 4});
+  std::uint64_t state = 12345;
+  for (Cushion& c : m.cushions) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0 - 1.0;
+    if (spread > 0 && c.force) *c.force *= 1 + spread * u;
+  }
   m.analysis.given = true;
   m.analysis.t_end = 0.02;
   m.analysis.output_interval = 1e-3;
@@ -87,9 +102,11 @@ Model grid_model(int n) {
 }
 
 using Row = std::map<std::string, double>;
+constexpr double kSpread = 0.05;     // pad forces +-5 % in the `spread` drop
+constexpr double kEventsTEnd = 0.04;  // s, the `stops` and `spread` drops
 
 // --- one size (child process) -------------------------------------------------------------
-Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool dense) {
+Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool drop_direct, bool drop_spread, bool dense) {
   Row row;
   const Model model = grid_model(n);
   const int threads = omp_get_max_threads();
@@ -141,9 +158,12 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool dense) {
     Vector rhs = Vector::Random(p.size()), sol(p.size());
     row["newton_solve_ms"] = 1e3 * median_fast(reps, [&] { p.newton_solve(rhs.data(), sol.data()); });
   }
-  auto drop = [&](Integrator integrator, const char* name) {
-    Model m = model;
+  auto drop = [&](Integrator integrator, const char* name, NewtonSolver solver = NewtonSolver::automatic, double spread = 0,
+                  double t_end = 0.02) {
+    Model m = spread > 0 ? grid_model(n, spread) : model;
+    m.analysis.t_end = t_end;
     m.analysis.integrator = integrator;
+    m.analysis.newton_solver = solver;
     StructuralSystem s(m);
     DropProblem p(s);
     const auto t0 = Clock::now();
@@ -154,10 +174,18 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool dense) {
     row[k + "_rhs"] = static_cast<double>(r.stats.rhs_evals);
     row[k + "_events"] = static_cast<double>(r.events_count);
     row[k + "_setups"] = static_cast<double>(r.stats.newton_setups);
+    row[k + "_iterative"] = static_cast<double>(r.stats.iterative_solves);
+    row[k + "_cg"] = static_cast<double>(r.stats.linear_iterations);
+    row[k + "_restarts"] = static_cast<double>(r.restarts);
     row[k + "_complete"] = r.complete ? 1 : 0;
   };
   if (drop_bdf) drop(Integrator::bdf, "bdf");
   if (drop_erk) drop(Integrator::erk, "erk");
+  if (drop_direct) drop(Integrator::bdf, "direct", NewtonSolver::direct);
+  if (drop_spread) {  // 40 ms: past the stops of every pad (12 g from 18 in: 27.7 ms)
+    drop(Integrator::bdf, "stops", NewtonSolver::automatic, 0, kEventsTEnd);
+    drop(Integrator::bdf, "spread", NewtonSolver::automatic, kSpread, kEventsTEnd);
+  }
   row["peak_rss_mib"] = peak_rss_mib();
   if (dense) {  // the report's method on the same run (its memory is not in peak_rss_mib)
     const DenseRunResult d = run_dense_drop(system, Integrator::bdf);
@@ -206,7 +234,11 @@ std::vector<int> parse_sizes(const std::string& s) {
   return v;
 }
 
-int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_up_to, int dense_up_to, const std::string& out) {
+struct Limits {
+  int drop = 584, erk = 316, direct = 100, spread = 100, dense = 58;  // largest n of each run
+};
+
+int run_parent(const std::vector<int>& sizes, int reps, const Limits& up_to, const std::string& out) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::string machine = machine_description();
   const double bandwidth = triad_bandwidth();
@@ -214,8 +246,9 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
   std::vector<Row> rows;
   for (int n : sizes) {
     const std::string cmd = "\"" + self + "\" --one " + std::to_string(n) + " --reps " + std::to_string(reps) +
-                            (n <= drop_up_to ? " --bdf" : "") + (n <= erk_up_to ? " --erk" : "") +
-                            (n <= dense_up_to ? " --dense" : "");
+                            (n <= up_to.drop ? " --bdf" : "") + (n <= up_to.erk ? " --erk" : "") +
+                            (n <= up_to.direct ? " --direct" : "") + (n <= up_to.spread ? " --spread" : "") +
+                            (n <= up_to.dense ? " --dense" : "");
     std::FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) return 1;
     std::string text;
@@ -239,7 +272,9 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
       "n",           "nodes",           "dofs",           "massed",        "pads",         "nnz_L",
       "assembly_ms", "assembly_1t_ms",  "factor_ms",      "kstar_ms",      "kstar_1t_ms",  "kstar_bytes",
       "kstar_bound_ratio", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "bdf_steps", "bdf_events",
-      "bdf_rhs", "bdf_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib", "dense_setup_s", "dense_drop_s", "dense_steps", "dense_events",
+      "bdf_rhs", "bdf_setups", "bdf_iterative", "bdf_cg", "bdf_restarts", "drop_direct_s", "direct_steps", "direct_setups",
+      "direct_restarts", "drop_stops_s", "stops_steps", "stops_events", "stops_restarts", "stops_setups", "drop_spread_s",
+      "spread_steps", "spread_events", "spread_restarts", "spread_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib", "dense_setup_s", "dense_drop_s", "dense_steps", "dense_events",
       "dense_speedup"};
   std::filesystem::create_directories(out);
   std::ofstream csv(std::filesystem::path(out) / "scaling.csv");
@@ -277,6 +312,36 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
                   bdf.c_str(), erk.c_str(), get("peak_rss_mib"));
     md << line;
   }
+  md << "\nEvents and Newton systems of the 20-ms bdf drops: `auto` (CG where it pays, else CHOLMOD) and `direct` "
+        "(CHOLMOD only). Contacts at t = 0 are events without a restart; within 20 ms only pads near the edges stop. "
+        "Then " << 1e3 * kEventsTEnd << " ms, past every pad's stop: `stops` (the family: symmetric pads stop in groups) "
+        "and `spread` (pad forces +-" << 100 * kSpread << " %, so that every pad stops at its own time):\n\n"
+     << "| grid | pads | events | restarts | steps | CG solves (iterations) | factorizations | auto s | direct s "
+        "(factorizations) | stops s (events, restarts, steps) | spread s (events, restarts, steps) |\n"
+     << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const Row& r : rows) {
+    if (!r.count("drop_bdf_s")) continue;
+    auto get = [&](const char* k) { return r.count(k) ? r.at(k) : -1.0; };
+    std::string direct = "-", stops = "-", spread = "-";
+    if (r.count("drop_stops_s")) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f, %.0f, %.0f)", get("drop_stops_s"), get("stops_events"), get("stops_restarts"),
+                    get("stops_steps"));
+      stops = line;
+    }
+    if (r.count("drop_direct_s")) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f)", get("drop_direct_s"), get("direct_setups"));
+      direct = line;
+    }
+    if (r.count("drop_spread_s")) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f, %.0f, %.0f)", get("drop_spread_s"), get("spread_events"), get("spread_restarts"),
+                    get("spread_steps"));
+      spread = line;
+    }
+    std::snprintf(line, sizeof line, "| %.0f x %.0f | %.0f | %.0f | %.0f | %.0f | %.0f (%.0f) | %.0f | %.3g | %s | %s | %s |\n",
+                  get("n"), get("n"), get("pads"), get("bdf_events"), get("bdf_restarts"), get("bdf_steps"), get("bdf_iterative"),
+                  get("bdf_cg"), get("bdf_setups"), get("drop_bdf_s"), direct.c_str(), stops.c_str(), spread.c_str());
+    md << line;
+  }
   md << "\nThe report's method (explicit K22⁻¹, dense K*, dense Newton matrices) on the same bdf run:\n\n"
      << "| grid | massed DOFs | dense set-up s | dense drop s (steps, stop events) | dropgrid bdf drop s (steps) | dense / dropgrid |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
@@ -290,6 +355,7 @@ int run_parent(const std::vector<int>& sizes, int reps, int drop_up_to, int erk_
   }
   md << "\nGrowth exponents p (time ~ DOFs^p, least squares over the sizes with 1e4 to 1.1e6 DOFs):\n\n";
   for (const char* c : {"assembly_ms", "factor_ms", "kstar_ms", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "drop_erk_s",
+                        "drop_direct_s", "drop_stops_s", "drop_spread_s",
                         "peak_rss_mib"}) {
     std::vector<double> x, y;
     for (const Row& r : rows)
@@ -311,34 +377,39 @@ int main(int argc, char** argv) {
   using namespace dropgrid;
   enable_huge_pages(argc, argv);
   std::vector<int> sizes = {10, 32, 58, 100, 180, 316, 450, 584};
-  int reps = 3, one = 0, drop_up_to = 584, erk_up_to = 316, dense_up_to = 58;
-  bool bdf = false, erk = false, dense = false;
+  int reps = 3, one = 0;
+  bench::Limits up_to;
+  bool bdf = false, erk = false, direct = false, spread = false, dense = false;
   std::string out = "scaling";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
     if (a == "--sizes") sizes = bench::parse_sizes(next());
     else if (a == "--reps") reps = std::max(1, std::atoi(next().c_str()));
-    else if (a == "--drop-up-to") drop_up_to = std::atoi(next().c_str());
-    else if (a == "--erk-up-to") erk_up_to = std::atoi(next().c_str());
-    else if (a == "--dense-up-to") dense_up_to = std::atoi(next().c_str());
+    else if (a == "--drop-up-to") up_to.drop = std::atoi(next().c_str());
+    else if (a == "--erk-up-to") up_to.erk = std::atoi(next().c_str());
+    else if (a == "--direct-up-to") up_to.direct = std::atoi(next().c_str());
+    else if (a == "--spread-up-to") up_to.spread = std::atoi(next().c_str());
+    else if (a == "--dense-up-to") up_to.dense = std::atoi(next().c_str());
     else if (a == "--dense") dense = true;
     else if (a == "--out") out = next();
     else if (a == "--one") one = std::atoi(next().c_str());
     else if (a == "--bdf") bdf = true;
     else if (a == "--erk") erk = true;
+    else if (a == "--direct") direct = true;
+    else if (a == "--spread") spread = true;
     else {
       std::fprintf(stderr, "usage: bench_scaling [--sizes 10,32,...] [--reps R] [--drop-up-to N] [--erk-up-to N] "
-                           "[--dense-up-to N] [--out DIR]\n");
+                           "[--direct-up-to N] [--spread-up-to N] [--dense-up-to N] [--out DIR]\n");
       return 2;
     }
   }
   if (one > 0) {
-    const bench::Row r = bench::measure(one, reps, bdf, erk, dense);
+    const bench::Row r = bench::measure(one, reps, bdf, erk, direct, spread, dense);
     std::printf("ROW");
     for (const auto& [k, v] : r) std::printf(" %s=%.9g", k.c_str(), v);
     std::printf("\n");
     return 0;
   }
-  return bench::run_parent(sizes, reps, drop_up_to, erk_up_to, dense_up_to, out);
+  return bench::run_parent(sizes, reps, up_to, out);
 }

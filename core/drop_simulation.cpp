@@ -239,6 +239,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
         const std::vector<PadEvent> changes = problem.handle_roots(t, y.data(), found.data());
         for (const PadEvent& e : changes) report(e);
         integ.reinit(t, y);
+        ++result.restarts;
         problem.rhs(t, y.data(), ydot.data());
         track.sample(y.data(), ydot.data(), nullptr);  // the state just after the event
         while (next_row <= last_row && row_time(next_row) <= t + eps_t) {

@@ -46,6 +46,7 @@ struct DropResult {
   double t_reached = 0;
   IntegratorStats stats;
   std::size_t events_count = 0;
+  long restarts = 0;  // integrator restarts, one per root found (simultaneous changes count once)
   double wall_time_s = 0;
   std::vector<NodePeaks> nodes;     // output nodes
   std::vector<PadSummary> pads;     // model order

@@ -86,7 +86,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   if (!r.complete) s["failure"] = r.failure;
   s["t_reached"] = r.t_reached;
   s["dofs"] = {{"active", system.dofs().n_active()}, {"mass", system.n_massed()}, {"condensed", system.n_massless()}};
-  s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count},
+  s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count}, {"restarts", r.restarts},
                 {"newton_setups", r.stats.newton_setups},
                 {"iterative_solves", r.stats.iterative_solves}, {"cg_iterations", r.stats.linear_iterations}, {"wall_time_s", r.wall_time_s}};
   json nodes = json::object();
