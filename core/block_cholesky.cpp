@@ -4,7 +4,6 @@
 #include <cstring>
 #include <numeric>
 
-#include "core/blas_threads.hpp"
 #include "core/parallel.hpp"
 
 namespace dropgrid {
@@ -112,7 +111,6 @@ void BlockCholesky::solve(const double* b, double* x, int ncols) {
     parts_[0].factor.solve(b, x, ncols);
     return;
   }
-  const BlasThreadScope serial_blas(1);
   const auto n = static_cast<std::ptrdiff_t>(n_);
   const int count = static_cast<int>(parts_.size());
 #pragma omp parallel for schedule(dynamic, 1)

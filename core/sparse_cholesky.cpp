@@ -40,6 +40,7 @@ struct SparseCholesky::Impl {
   cholmod_dense* y = nullptr;
   cholmod_dense* e = nullptr;
   std::string last_error;
+  SupernodalView view;  // of `factor` after a successful supernodal factorization
 
   explicit Impl(Ordering ordering) {
     cholmod_start(&common);
@@ -167,6 +168,11 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
     return result;
   }
   factorized_ = true;
+  const cholmod_factor* f = impl_->factor;
+  if (f->is_super)
+    impl_->view = supernodal_view(n_, static_cast<int>(f->nsuper), static_cast<const int*>(f->super), static_cast<const int*>(f->pi),
+                                  static_cast<const int*>(f->px), static_cast<const int*>(f->s), static_cast<const double*>(f->x),
+                                  static_cast<const int*>(f->Perm));
   return result;
 }
 
@@ -191,16 +197,7 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
   const cholmod_factor* f = impl_->factor;
   if (f->is_super) {
     if (x != b) std::memcpy(x, b, sizeof(double) * static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));
-    SupernodalView v;
-    v.n = n_;
-    v.nsuper = static_cast<int>(f->nsuper);
-    v.super = static_cast<const int*>(f->super);
-    v.pi = static_cast<const int*>(f->pi);
-    v.px = static_cast<const int*>(f->px);
-    v.s = static_cast<const int*>(f->s);
-    v.x = static_cast<const double*>(f->x);
-    v.perm = static_cast<const int*>(f->Perm);
-    supernodal_solve(v, x, ncols, solve_work_);
+    supernodal_solve(impl_->view, x, ncols, solve_work_);
     return;
   }
   cholmod_dense rhs{};

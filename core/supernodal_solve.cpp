@@ -65,12 +65,16 @@ void sweep(const SupernodalView& f, double* w, int nc_runtime, double* t) {
 
 }  // namespace
 
+SupernodalView supernodal_view(int n, int nsuper, const int* super, const int* pi, const int* px, const int* s,
+                               const double* x, const int* perm) {
+  SupernodalView v{n, nsuper, super, pi, px, s, x, perm, 0};
+  for (int sn = 0; sn < nsuper; ++sn) v.max_offdiag = std::max(v.max_offdiag, (pi[sn + 1] - pi[sn]) - (super[sn + 1] - super[sn]));
+  return v;
+}
+
 void supernodal_solve(const SupernodalView& f, double* x, int ncols, std::vector<double>& work) {
   const std::ptrdiff_t n = f.n;
-  int max_off = 0;
-  for (int sn = 0; sn < f.nsuper; ++sn)
-    max_off = std::max(max_off, (f.pi[sn + 1] - f.pi[sn]) - (f.super[sn + 1] - f.super[sn]));
-  work.resize(static_cast<std::size_t>(n * ncols + static_cast<std::ptrdiff_t>(max_off) * ncols));
+  work.resize(static_cast<std::size_t>(n * ncols + static_cast<std::ptrdiff_t>(f.max_offdiag) * ncols));
   double* w = work.data();
   double* t = w + n * ncols;
   for (int c = 0; c < ncols; ++c)  // w = P b

@@ -20,7 +20,13 @@ struct SupernodalView {
   const int* s = nullptr;        // row indices
   const double* x = nullptr;     // values, each supernode column-major (its rows x its columns)
   const int* perm = nullptr;     // fill-reducing permutation (null: identity)
+  int max_offdiag = 0;           // largest number of rows below a supernode's diagonal block
 };
+
+/// The view of CHOLMOD's supernodal factor arrays (taken by SparseCholesky after each
+/// factorization; the arguments are the cholmod_factor's fields).
+SupernodalView supernodal_view(int n, int nsuper, const int* super, const int* pi, const int* px, const int* s,
+                               const double* x, const int* perm);
 
 /// x = A⁻¹ b in place for `ncols` columns of length n, column after column. `work` is scratch.
 void supernodal_solve(const SupernodalView& f, double* x, int ncols, std::vector<double>& work);

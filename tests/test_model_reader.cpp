@@ -255,6 +255,8 @@ std::vector<BadInput> bad_inputs() {
        "rk4 needs the step h"},
       {"bad_integrator", head_with("analysis: {t_end: 0.05, output_interval: 1e-4, integrator: euler}\n"), 14,
        "analysis.integrator", "not one of"},
+      {"bad_newton_solver", head_with("analysis: {t_end: 0.05, output_interval: 1e-4, newton_solver: gmres}\n"), 14,
+       "analysis.newton_solver", "not one of"},
       {"drop_height_and_velocity", head_with("drop: {height: 18, velocity: -100}\n"), 14, "drop", "either height or velocity"},
       {"damping_mixed", head_with("damping: {alpha: 1, ratio: 0.02, f1: 20, f2: 400}\n"), 14, "damping", "not both"},
       {"damping_ratio_too_big", head_with("damping: {ratio: 1.5, f1: 20, f2: 400}\n"), 14, "damping.ratio", "below 1"},

@@ -15,6 +15,7 @@
 #include "core/drop_simulation.hpp"
 #include "core/grid_generator.hpp"
 #include "io/model_reader.hpp"
+#include "io/model_writer.hpp"
 
 namespace dropgrid {
 namespace {
@@ -210,6 +211,17 @@ TEST(NewtonSystems, IterativeSolveDeclinesLargeSteps) {
   EXPECT_FALSE(p.newton_solve_iterative(1e-2, b.data(), x.data()));
   EXPECT_EQ(p.cg_iterations(), 0);
   EXPECT_EQ(x, Vector::Constant(p.size(), 42.0));
+}
+
+TEST(NewtonSystems, ModelFileChoosesTheSolver) {
+  // analysis.newton_solver: auto by default; `direct` is read, and written back by the writer.
+  std::string text = padded_grid(0, 0, false);
+  EXPECT_EQ(read_model_text(text, "a.yaml").model.analysis.newton_solver, NewtonSolver::automatic);
+  const std::string key = "cushion_law: elastic_plastic}";
+  text.replace(text.find(key), key.size(), "cushion_law: elastic_plastic, newton_solver: direct}");
+  const Model m = read_model_text(text, "d.yaml").model;
+  EXPECT_EQ(m.analysis.newton_solver, NewtonSolver::direct);
+  EXPECT_EQ(read_model_text(model_yaml(m), "w.yaml").model.analysis.newton_solver, NewtonSolver::direct);
 }
 
 DropResult run_grid(double ei_factor, double rtol, NewtonSolver solver) {
