@@ -11,8 +11,6 @@ namespace dropgrid {
 namespace {
 
 constexpr int kMaxDofs = 6;
-// Elements whose matrices are evaluated together (in parallel) before being added in order.
-constexpr std::size_t kChunk = 8192;
 
 ElementMatrix element_matrix(const Element& e, Contribution kind) {
   switch (kind) {
@@ -112,40 +110,31 @@ SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
   return a;
 }
 
-// Adds the selected elements' lower triangles into the pattern, in element order.
+// Adds the selected elements' lower triangles into the pattern, in element order. Serial on
+// purpose: evaluating element matrices on two threads into a shared buffer and adding them in
+// order made assembly slower (the buffer's cache lines travel between the cores at every chunk:
+// 300 x 300 grid, 98 ms on 2 threads against 92 on 1), and adding by columns from one big
+// buffer of all element matrices was slower still (116 ms). Serial like this: 84 ms on 2
+// threads, 89 on 1 (BM_Assemble/300). The pattern is built in parallel.
 void add_values(const EquationTable& t, Contribution kind, SparseMatrix& a) {
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   double* values = a.valuePtr();
-  constexpr int kLower = kMaxDofs * kMaxDofs;
-  std::vector<double> buffer(kChunk * kLower);
-  const std::size_t ne = t.elements.size();
-  for (std::size_t first = 0; first < ne; first += kChunk) {
-    const auto count = static_cast<std::ptrdiff_t>(std::min(kChunk, ne - first));
-#pragma omp parallel for schedule(static) if (count > 1024)
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      const ElementMatrix m = element_matrix(*t.elements[first + static_cast<std::size_t>(k)], kind);
-      double* out = buffer.data() + k * kLower;
-      for (int j = 0; j < m.cols(); ++j)
-        for (int i = 0; i < m.rows(); ++i) out[j * kMaxDofs + i] = m(i, j);
-    }
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      const std::size_t e = first + static_cast<std::size_t>(k);
-      const int* eq = t.of(e);
-      const int n = t.elements[e]->size();
-      const double* m = buffer.data() + k * kLower;
-      for (int j = 0; j < n; ++j) {
-        if (eq[j] < 0) continue;
-        const int* col_begin = inner + outer[eq[j]];
-        const int* col_end = inner + outer[eq[j] + 1];
-        for (int i = 0; i < n; ++i) {
-          if (eq[i] < eq[j]) continue;
-          const double v = m[j * kMaxDofs + i];
-          if (v == 0) continue;
-          const int* at = std::lower_bound(col_begin, col_end, eq[i]);
-          assert(at != col_end && *at == eq[i]);
-          values[at - inner] += v;
-        }
+  for (std::size_t e = 0; e < t.elements.size(); ++e) {
+    const ElementMatrix m = element_matrix(*t.elements[e], kind);
+    const int* eq = t.of(e);
+    const auto n = static_cast<int>(m.cols());
+    for (int j = 0; j < n; ++j) {
+      if (eq[j] < 0) continue;
+      const int* col_begin = inner + outer[eq[j]];
+      const int* col_end = inner + outer[eq[j] + 1];
+      for (int i = 0; i < n; ++i) {
+        if (eq[i] < eq[j]) continue;
+        const double v = m(i, j);
+        if (v == 0) continue;
+        const int* at = std::lower_bound(col_begin, col_end, eq[i]);
+        assert(at != col_end && *at == eq[i]);
+        values[at - inner] += v;
       }
     }
   }
