@@ -3,6 +3,7 @@
 // (newton_solve_iterative), and the conjugate-gradient kernel itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -239,45 +240,51 @@ DropResult run_grid(double ei_factor, double rtol, NewtonSolver solver) {
   return simulate(p, {});
 }
 
+// The same drop with newton_solver `direct` and `auto`; both complete with the same events.
+struct BothSolvers {
+  DropResult direct, automatic;
+};
+
+BothSolvers run_both(double ei_factor, double rtol) {
+  BothSolvers r{run_grid(ei_factor, rtol, NewtonSolver::direct), run_grid(ei_factor, rtol, NewtonSolver::automatic)};
+  EXPECT_TRUE(r.direct.complete && r.automatic.complete);
+  EXPECT_EQ(r.direct.stats.iterative_solves, 0);
+  EXPECT_GT(r.direct.stats.newton_setups, 0);
+  EXPECT_GT(r.automatic.stats.iterative_solves, 0);
+  EXPECT_EQ(r.automatic.events_count, r.direct.events_count);
+  EXPECT_EQ(r.automatic.nodes.size(), r.direct.nodes.size());
+  return r;
+}
+
 TEST(NewtonSystems, DropsAgreeWithEitherSolver) {
   // The 21 x 21 grid of the benchmark family, 10 ms of bdf at rtol 1e-8. Its steps are small
   // against its stiffest mode (gamma² lambda ~ 1e-3), so `auto` needs no factorization at all.
   // Its peaks must be those of `direct` to 1e-5: the runs take different steps, and peaks are
   // sampled on them (parabola through three points per step; 1.2e-5 was the largest difference
   // measured on the 100 x 100 grid).
-  const DropResult direct = run_grid(1.0, 1e-8, NewtonSolver::direct);
-  const DropResult automatic = run_grid(1.0, 1e-8, NewtonSolver::automatic);
-  ASSERT_TRUE(direct.complete && automatic.complete);
-  EXPECT_EQ(direct.stats.iterative_solves, 0);
-  EXPECT_GT(direct.stats.newton_setups, 0);
-  EXPECT_EQ(automatic.stats.newton_setups, 0);
-  EXPECT_GT(automatic.stats.iterative_solves, 0);
-  EXPECT_EQ(automatic.events_count, direct.events_count);
-  ASSERT_EQ(automatic.nodes.size(), direct.nodes.size());
-  for (std::size_t i = 0; i < direct.nodes.size(); ++i) {
-    const double scale = std::abs(direct.nodes[i].peak_accel_g) + std::abs(direct.nodes[i].min_accel_g);
-    EXPECT_NEAR(automatic.nodes[i].peak_accel_g, direct.nodes[i].peak_accel_g, 1e-5 * scale);
-    EXPECT_NEAR(automatic.nodes[i].min_w, direct.nodes[i].min_w, 1e-6 * std::abs(direct.nodes[i].min_w));
+  const BothSolvers r = run_both(1.0, 1e-8);
+  EXPECT_EQ(r.automatic.stats.newton_setups, 0);
+  for (std::size_t i = 0; i < std::min(r.direct.nodes.size(), r.automatic.nodes.size()); ++i) {
+    const NodePeaks& d = r.direct.nodes[i];
+    const NodePeaks& a = r.automatic.nodes[i];
+    EXPECT_NEAR(a.peak_accel_g, d.peak_accel_g, 1e-5 * (std::abs(d.peak_accel_g) + std::abs(d.min_accel_g)));
+    EXPECT_NEAR(a.min_w, d.min_w, 1e-6 * std::abs(d.min_w));
   }
 }
 
 TEST(NewtonSystems, StiffGridUsesBothSolvers) {
-  // 1e4 times the rigidities (a 73 kHz checkerboard mode) at rtol 1e-4: bdf steps over the stiff
-  // modes at times, gamma² lambda grows past what CG accepts, and `auto` must factor there while it still
-  // uses CG on the small steps after impact and events. The displacements (smooth, unlike the
-  // ringing accelerations) must agree with `direct` to 1e-2, a hundred times rtol for the
-  // accumulated error of two different step sequences.
-  const DropResult direct = run_grid(1e4, 1e-4, NewtonSolver::direct);
-  const DropResult automatic = run_grid(1e4, 1e-4, NewtonSolver::automatic);
-  ASSERT_TRUE(direct.complete && automatic.complete);
-  EXPECT_GT(automatic.stats.newton_setups, 0);
-  EXPECT_GT(automatic.stats.iterative_solves, 0);
-  EXPECT_EQ(automatic.events_count, direct.events_count);
-  for (std::size_t i = 0; i < direct.nodes.size(); ++i)
-    EXPECT_NEAR(automatic.nodes[i].min_w, direct.nodes[i].min_w, 1e-2 * std::abs(direct.nodes[i].min_w));
+  // 1e4 times the rigidities (a 73 kHz checkerboard mode) at rtol 1e-4: bdf steps over the
+  // stiff modes at times, gamma² lambda grows past what CG accepts, and `auto` must factor
+  // there while it still uses CG on the small steps after impact and events. The displacements
+  // (smooth, unlike the ringing accelerations) must agree with `direct` to 1e-2, a hundred times
+  // rtol for the accumulated error of two different step sequences.
+  const BothSolvers r = run_both(1e4, 1e-4);
+  EXPECT_GT(r.automatic.stats.newton_setups, 0);
+  for (std::size_t i = 0; i < std::min(r.direct.nodes.size(), r.automatic.nodes.size()); ++i)
+    EXPECT_NEAR(r.automatic.nodes[i].min_w, r.direct.nodes[i].min_w, 1e-2 * std::abs(r.direct.nodes[i].min_w));
   // Both runs meet the same tolerance, so their energy balances close equally well (within 3x).
-  EXPECT_LT(automatic.energy.balance_error, 3 * direct.energy.balance_error + 1e-6)
-      << "direct " << direct.energy.balance_error;
+  EXPECT_LT(r.automatic.energy.balance_error, 3 * r.direct.energy.balance_error + 1e-6)
+      << "direct " << r.direct.energy.balance_error;
 }
 
 }  // namespace
