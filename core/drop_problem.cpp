@@ -350,7 +350,7 @@ bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* 
   const Eigen::Map<const Vector> bq(b, n1_), bv(b + n1_, n1_);
   // S x_v = M b_v - gamma (K* + Kt) b_q; the b_q part vanishes once Newton has met q' = v.
   cg_rhs_ = m_.cwiseProduct(bv);
-  if (bq.cwiseAbs().maxCoeff() > 0) {
+  if (n1_ > 0 && bq.cwiseAbs().maxCoeff() > 0) {
     cg_x_.resize(n1_);
     apply_condensed(b, cg_x_.data());
     cg_rhs_ -= gamma * (cg_x_ + cg_kt_.cwiseProduct(bq));
