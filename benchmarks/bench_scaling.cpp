@@ -16,9 +16,9 @@
 //                 (up to --erk-up-to), with steps, events, restarts, right-hand sides, Newton
 //                 factorizations and CG solves; up to --direct-up-to the bdf drop again with
 //                 newton_solver `direct` (CHOLMOD for every Newton system), and up to
-//                 --spread-up-to two 40-ms drops past every pad's stop: the family, and with
-//                 pad forces spread by +-5 % (every pad stops at its own time: the worst case
-//                 for events)
+//                 --spread-up-to 40-ms drops past every pad's stop: the family (bdf and erk, exact
+//                 and with analysis.event_window 0.1 ms), and with pad forces spread by +-5 %
+//                 (every pad stops at its own time: the worst case for events)
 //   peak memory   of the child process
 //   dense         the report's method (benchmarks/dense_baseline.hpp) on the same bdf run, up to
 //                 --dense-up-to nodes per side
@@ -104,6 +104,7 @@ Model grid_model(int n, double spread = 0) {
 using Row = std::map<std::string, double>;
 constexpr double kSpread = 0.05;     // pad forces +-5 % in the `spread` drop
 constexpr double kEventsTEnd = 0.04;  // s, the `stops` and `spread` drops
+constexpr double kEventWindow = 1e-4;  // s, analysis.event_window of the `window` drops
 
 // --- one size (child process) -------------------------------------------------------------
 Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool drop_direct, bool drop_spread, bool dense) {
@@ -159,9 +160,10 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool drop_direct, boo
     row["newton_solve_ms"] = 1e3 * median_fast(reps, [&] { p.newton_solve(rhs.data(), sol.data()); });
   }
   auto drop = [&](Integrator integrator, const char* name, NewtonSolver solver = NewtonSolver::automatic, double spread = 0,
-                  double t_end = 0.02) {
+                  double t_end = 0.02, double window = 0) {
     Model m = spread > 0 ? grid_model(n, spread) : model;
     m.analysis.t_end = t_end;
+    m.analysis.event_window = window;
     m.analysis.integrator = integrator;
     m.analysis.newton_solver = solver;
     StructuralSystem s(m);
@@ -185,6 +187,9 @@ Row measure(int n, int reps, bool drop_bdf, bool drop_erk, bool drop_direct, boo
   if (drop_spread) {  // 40 ms: past the stops of every pad (12 g from 18 in: 27.7 ms)
     drop(Integrator::bdf, "stops", NewtonSolver::automatic, 0, kEventsTEnd);
     drop(Integrator::bdf, "spread", NewtonSolver::automatic, kSpread, kEventsTEnd);
+    drop(Integrator::bdf, "window", NewtonSolver::automatic, 0, kEventsTEnd, kEventWindow);
+    drop(Integrator::erk, "erkstops", NewtonSolver::automatic, 0, kEventsTEnd);
+    drop(Integrator::erk, "erkwindow", NewtonSolver::automatic, 0, kEventsTEnd, kEventWindow);
   }
   row["peak_rss_mib"] = peak_rss_mib();
   if (dense) {  // the report's method on the same run (its memory is not in peak_rss_mib)
@@ -274,7 +279,9 @@ int run_parent(const std::vector<int>& sizes, int reps, const Limits& up_to, con
       "kstar_bound_ratio", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "bdf_steps", "bdf_events",
       "bdf_rhs", "bdf_setups", "bdf_iterative", "bdf_cg", "bdf_restarts", "drop_direct_s", "direct_steps", "direct_setups",
       "direct_restarts", "drop_stops_s", "stops_steps", "stops_events", "stops_restarts", "stops_setups", "drop_spread_s",
-      "spread_steps", "spread_events", "spread_restarts", "spread_setups", "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib", "dense_setup_s", "dense_drop_s", "dense_steps", "dense_events",
+      "spread_steps", "spread_events", "spread_restarts", "spread_setups", "drop_window_s", "window_steps", "window_restarts",
+      "drop_erkstops_s", "erkstops_steps", "erkstops_restarts", "drop_erkwindow_s", "erkwindow_steps", "erkwindow_restarts",
+      "drop_erk_s",      "erk_steps",      "erk_events",    "erk_rhs",      "peak_rss_mib", "dense_setup_s", "dense_drop_s", "dense_steps", "dense_events",
       "dense_speedup"};
   std::filesystem::create_directories(out);
   std::ofstream csv(std::filesystem::path(out) / "scaling.csv");
@@ -342,6 +349,20 @@ int run_parent(const std::vector<int>& sizes, int reps, const Limits& up_to, con
                   get("bdf_cg"), get("bdf_setups"), get("drop_bdf_s"), direct.c_str(), stops.c_str(), spread.c_str());
     md << line;
   }
+  md << "\nThe " << 1e3 * kEventsTEnd << "-ms drops of the family, every pad stopping, exact and with analysis.event_window = "
+     << kEventWindow << " s (stops within it applied together at its end):\n\n"
+     << "| grid | bdf exact s (restarts, steps) | bdf window s (restarts, steps) | erk exact s (restarts, steps) | "
+        "erk window s (restarts, steps) |\n| --- | ---: | ---: | ---: | ---: |\n";
+  for (const Row& r : rows) {
+    if (!r.count("drop_window_s")) continue;
+    auto cell = [&](const std::string& k) {
+      std::snprintf(line, sizeof line, "%.3g (%.0f, %.0f)", r.at("drop_" + k + "_s"), r.at(k + "_restarts"), r.at(k + "_steps"));
+      return std::string(line);
+    };
+    const std::string grid = std::to_string(static_cast<int>(r.at("n")));
+    md << "| " << grid << " x " << grid << " | " << cell("stops") << " | " << cell("window") << " | " << cell("erkstops") << " | "
+       << cell("erkwindow") << " |\n";
+  }
   md << "\nThe report's method (explicit K22⁻¹, dense K*, dense Newton matrices) on the same bdf run:\n\n"
      << "| grid | massed DOFs | dense set-up s | dense drop s (steps, stop events) | dropgrid bdf drop s (steps) | dense / dropgrid |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
@@ -355,7 +376,7 @@ int run_parent(const std::vector<int>& sizes, int reps, const Limits& up_to, con
   }
   md << "\nGrowth exponents p (time ~ DOFs^p, least squares over the sizes with 1e4 to 1.1e6 DOFs):\n\n";
   for (const char* c : {"assembly_ms", "factor_ms", "kstar_ms", "newton_setup_ms", "newton_solve_ms", "drop_bdf_s", "drop_erk_s",
-                        "drop_direct_s", "drop_stops_s", "drop_spread_s",
+                        "drop_direct_s", "drop_stops_s", "drop_spread_s", "drop_window_s", "drop_erkstops_s", "drop_erkwindow_s",
                         "peak_rss_mib"}) {
     std::vector<double> x, y;
     for (const Row& r : rows)

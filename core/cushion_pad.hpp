@@ -83,6 +83,9 @@ class CushionPad {
   Change start(double w, double v);
   /// Applies the change signalled by root slot `slot` at time t and (w, v); returns it.
   Change on_root(int slot, double t, double w, double v);
+  /// Whether root slot `slot` is now the stop on the envelope (the node's velocity rising
+  /// through 0), the one change analysis.event_window may take a little early.
+  bool stop_slot(int slot) const { return slot == 0 && on_envelope(); }
 
  private:
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }

@@ -92,6 +92,10 @@ class DropProblem final : public OdeSystem {
   /// Applies the state changes of the roots found at (t, y); updates the energy states in y for
   /// jumps of massless DOFs. Returns the events (none when every root was spurious).
   std::vector<PadEvent> handle_roots(double t, double* y, const int* roots_found);
+  /// Whether root k (of root_count()) is now a pad's stop on its envelope (CushionPad::stop_slot).
+  bool stop_root(int k) const {
+    return pads_[static_cast<std::size_t>(k / CushionPad::kRootsPerPad)].stop_slot(k % CushionPad::kRootsPerPad);
+  }
 
   /// Every active DOF's displacement, velocity and acceleration at (y, y'). The reference stays
   /// valid until the next call.

@@ -205,6 +205,11 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
   io.max_steps = an.max_steps;
   io.iterative_newton = an.newton_solver == NewtonSolver::automatic;
   TimeIntegrator integ(problem, io, 0.0, y);
+  // analysis.event_window: stops found within the window after a first one are applied together
+  // at its end (one restart instead of one each); until then the pads keep their state. A window
+  // that ends inside the step already taken cannot be stopped at: its stop is applied at once.
+  std::vector<int> pending(static_cast<std::size_t>(problem.root_count()), 0);
+  bool has_pending = false;
   double t = 0;
   try {
     while (t < an.t_end - eps_t) {
@@ -212,10 +217,44 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
       y0 = y;
       yd0 = ydot;
       const StepResult r = integ.step(t, y);
+      // The roots to apply at t: all of them, or with a window, the stops only at its end.
+      std::vector<int> found;
+      if (r == StepResult::root) {
+        found = integ.roots_found();
+        if (an.event_window > 0) {
+          bool other = false;
+          for (std::size_t k = 0; k < found.size(); ++k) {
+            if (found[k] <= 0) continue;
+            if (problem.stop_root(static_cast<int>(k))) {
+              pending[k] = 1;
+              found[k] = 0;
+            } else {
+              other = true;
+            }
+          }
+          const bool window_ahead = has_pending || t + an.event_window > integ.internal_time();
+          if (!other && window_ahead) {
+            if (!has_pending) integ.set_stop_time(t + an.event_window);
+            has_pending = true;
+            found.clear();
+          } else if (!has_pending) {
+            found = integ.roots_found();  // applied now, as without a window
+          }
+        }
+      } else if (r == StepResult::stop && has_pending) {
+        found.assign(pending.size(), 0);
+      }
+      if (!found.empty() && has_pending) {  // the window ends here
+        for (std::size_t k = 0; k < found.size(); ++k) found[k] = std::max(found[k], pending[k]);
+        std::fill(pending.begin(), pending.end(), 0);
+        has_pending = false;
+        integ.set_stop_time(an.t_end);
+      }
+      const bool change = !found.empty();
       // Rows strictly inside the step (and at its end unless an event happens there).
       while (next_row <= last_row && row_time(next_row) <= t + eps_t) {
         const double tr = row_time(next_row);
-        if (r == StepResult::root && tr >= t - eps_t) break;  // shown after the event
+        if (change && tr >= t - eps_t) break;  // shown after the event
         const double te = std::clamp(tr, t_prev, t);  // a fixed step's end may miss tr by rounding
         integ.dense(te, 0, ys);
         integ.dense(te, 1, yds);
@@ -234,8 +273,7 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
       track.sample(y.data(), ydot.data(), nullptr);
 
       if (observer.step) observer.step(t);
-      if (r == StepResult::root) {
-        const std::vector<int> found = integ.roots_found();
+      if (change) {
         const std::vector<PadEvent> changes = problem.handle_roots(t, y.data(), found.data());
         for (const PadEvent& e : changes) report(e);
         integ.reinit(t, y);

@@ -99,6 +99,7 @@ struct Analysis {
   CushionLaw cushion_law = CushionLaw::report;
   long max_steps = 0;  // integrator steps allowed in all (0 = no limit); dropgrid's extension
   NewtonSolver newton_solver = NewtonSolver::automatic;  // dropgrid's extension
+  double event_window = 0;  // s; stops this soon after an event join it (dropgrid's extension)
 };
 
 struct Model {

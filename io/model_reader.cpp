@@ -293,7 +293,7 @@ class Reader {
   }
 
   void read_analysis(const YamlField& f) {
-    f.check_keys({"t_end", "output_interval", "integrator", "rtol", "atol", "h", "cushion_law", "max_steps", "newton_solver"},
+    f.check_keys({"t_end", "output_interval", "integrator", "rtol", "atol", "h", "cushion_law", "max_steps", "newton_solver", "event_window"},
                  {"t_end", "output_interval"});
     Analysis& a = m_.analysis;
     a.given = true;
@@ -311,6 +311,7 @@ class Reader {
     if (a.integrator == Integrator::rk4 && !a.h) f.fail("integrator rk4 needs the step h");
     if (auto law = f.get("cushion_law")) a.cushion_law = law_of(*law);
     if (auto m = f.get("max_steps")) a.max_steps = m->positive_integer();
+    a.event_window = f.optional_nonnegative("event_window").value_or(0.0);
     if (auto n = f.get("newton_solver"))
       a.newton_solver = n->choice({"auto", "direct"}) == "auto" ? NewtonSolver::automatic : NewtonSolver::direct;
   }

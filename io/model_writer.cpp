@@ -132,6 +132,7 @@ std::string model_yaml(const Model& m, const std::string& comment) {
     if (a.h) y << "  h: " << num(*a.h) << "\n";
     y << "  cushion_law: " << cushion_law_name(a.cushion_law) << "\n";
     if (a.max_steps > 0) y << "  max_steps: " << a.max_steps << "\n";
+    if (a.event_window > 0) y << "  event_window: " << num(a.event_window) << "\n";
     if (a.newton_solver != NewtonSolver::automatic) y << "  newton_solver: " << newton_solver_name(a.newton_solver) << "\n";
   }
   if (!m.output_nodes.empty()) {

@@ -610,6 +610,60 @@ TEST(Events, SimultaneousStopsAreHandledTogether) {
   EXPECT_NEAR(events[2].t, v0 / a, 1e-9 * v0 / a);
 }
 
+// Two unconnected 20 lb masses on report pads of 250 and 247 lbf, dropped from 18 in: they
+// stop at v0 / a with a = F/m - g, 26.55 ms and 26.90 ms (closed form), 0.35 ms apart.
+DropResult two_stops(double window, std::vector<PadEvent>& events, double& t_a, double& t_b) {
+  Model m;
+  m.units = UnitSystem::ips;
+  m.gravity = 386.088;
+  m.nodes = {{1, 0, 0}, {2, 10, 0}};
+  m.index_nodes();
+  const double forces[2] = {250, 247};
+  for (int i = 0; i < 2; ++i) {
+    m.masses.push_back({i, 20 / m.gravity, 0, 0, true});
+    Cushion c;
+    c.node = i;
+    c.force = forces[i];
+    m.cushions.push_back(c);
+  }
+  const double v0 = std::sqrt(2 * m.gravity * 18);
+  t_a = v0 / (250 / (20 / m.gravity) - m.gravity);
+  t_b = v0 / (247 / (20 / m.gravity) - m.gravity);
+  m.drop = {true, 18.0, -v0};
+  m.analysis.given = true;
+  m.analysis.t_end = 0.05;
+  m.analysis.output_interval = 1e-3;
+  m.analysis.event_window = window;
+  // A fixed step shorter than the windows: a window that ends inside a step already taken is
+  // applied at once (adaptive methods step over this smooth motion in steps of milliseconds).
+  m.analysis.integrator = Integrator::rk4;
+  m.analysis.h = 1e-5;
+  m.output_nodes = {0, 1};
+  return run_collecting_events(m, events);
+}
+
+TEST(Events, WindowAppliesNearbyStopsTogetherAtItsEnd) {
+  // With analysis.event_window = 1 ms (longer than the 0.35 ms between the stops) both stops
+  // are applied at the end of the window opened by the first, t_a + 1 ms, with one restart;
+  // with 0.1 ms each opens and closes its own window, t_a + 0.1 ms and t_b + 0.1 ms; without a
+  // window they are at t_a and t_b exactly. (The restart count includes none for the contacts
+  // at t = 0.) Tolerance 1e-9 relative: the window ends are stop times of the integrator, the
+  // roots are located to about 1e-12 s.
+  for (double window : {0.0, 1e-4, 1e-3}) {
+    std::vector<PadEvent> events;
+    double t_a = 0, t_b = 0;
+    const DropResult r = two_stops(window, events, t_a, t_b);
+    ASSERT_TRUE(r.complete) << r.failure;
+    ASSERT_EQ(events.size(), 4u) << "window " << window;
+    const double first = t_a + window, second = window < t_b - t_a ? t_b + window : first;
+    EXPECT_EQ(events[2].node_id, 1);
+    EXPECT_NEAR(events[2].t, first, 1e-9 * first) << "window " << window;
+    EXPECT_NEAR(events[3].t, second, 1e-9 * second) << "window " << window;
+    EXPECT_EQ(r.restarts, window >= t_b - t_a ? 1 : 2) << "window " << window;
+    EXPECT_LT(r.energy.balance_error, 1e-8);
+  }
+}
+
 TEST(Events, HundredsOfPads) {
   // A 21 x 21 grid with a report pad at every other node (121 pads): every pad starts crushing
   // at impact, and each changes state at most once more; events come in time order and the

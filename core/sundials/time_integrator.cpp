@@ -7,6 +7,7 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -28,6 +29,7 @@ struct TimeIntegrator::Impl {
   ARKodeButcherTable rk4 = nullptr;
   std::exception_ptr error;
   std::string message;
+  double t_stop = 0;  // the stop time in force
   double gamma_setup = 1;
   bool have_factor = false;
   long newton_setups = 0, iterative_solves = 0;
@@ -208,6 +210,7 @@ TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& optio
   if (options.method == Integrator::rk4 && !options.h) throw std::invalid_argument("rk4 needs a step h");
   impl_->system = &system;
   impl_->options = options;
+  impl_->t_stop = options.t_stop;
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw SolverError("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(system.size(), impl_->ctx);
   impl_->dky = N_VNew_Serial(system.size(), impl_->ctx);
@@ -231,12 +234,12 @@ void TimeIntegrator::reinit(double t, const Vector& y) {
     // step instead changed nothing measurable (3,872 against 3,824 steps on the 32 x 32 grid's
     // 40-ms drop with 60 restarts).
     impl_->check(CVodeReInit(impl_->mem, t, impl_->y), "CVodeReInit");
-    CVodeSetStopTime(impl_->mem, impl_->options.t_stop);
+    CVodeSetStopTime(impl_->mem, impl_->t_stop);
   } else {
     realtype h_last = 0;
     ERKStepGetLastStep(impl_->mem, &h_last);
     impl_->check(ERKStepReInit(impl_->mem, Impl::rhs, t, impl_->y), "ERKStepReInit");
-    ERKStepSetStopTime(impl_->mem, impl_->options.t_stop);
+    ERKStepSetStopTime(impl_->mem, impl_->t_stop);
     // A one-step method needs no start-up: go on with the step size it had (its controller
     // shrinks it if the event asks for that) instead of ARKODE's first-step estimate, which
     // costs about 5 steps per restart (2,132 against 1,812 steps on the run above).
@@ -274,6 +277,21 @@ std::vector<int> TimeIntegrator::roots_found() {
   else
     ERKStepGetRootInfo(impl_->mem, r.data());
   return r;
+}
+
+void TimeIntegrator::set_stop_time(double t) {
+  impl_->t_stop = std::min(t, impl_->options.t_stop);
+  const int flag = impl_->cvode ? CVodeSetStopTime(impl_->mem, impl_->t_stop) : ERKStepSetStopTime(impl_->mem, impl_->t_stop);
+  impl_->check(flag, "setting the stop time");
+}
+
+double TimeIntegrator::internal_time() const {
+  realtype t = 0;
+  if (impl_->cvode)
+    CVodeGetCurrentTime(impl_->mem, &t);
+  else
+    ERKStepGetCurrentTime(impl_->mem, &t);
+  return t;
 }
 
 IntegratorStats TimeIntegrator::stats() const {

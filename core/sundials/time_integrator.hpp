@@ -60,6 +60,11 @@ class TimeIntegrator {
   void dense(double t, int k, Vector& out);
   /// Which root functions crossed at the last root (+1 rising, -1 falling, 0 none).
   std::vector<int> roots_found();
+  /// Never step past t (until the next call; at most options.t_stop). t must not be behind
+  /// internal_time().
+  void set_stop_time(double t);
+  /// The end of the last internal step (after a root it is ahead of the root).
+  double internal_time() const;
   IntegratorStats stats() const;
 
  private:
