@@ -81,7 +81,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
                 {"impact_velocity", m.drop.velocity}, {"t_end", m.analysis.t_end},
                 {"output_interval", m.analysis.output_interval}, {"rtol", m.analysis.rtol},
                 {"cushion_law", cushion_law_name(m.analysis.cushion_law)},
-                {"newton_solver", newton_solver_name(m.analysis.newton_solver)}};
+                {"newton_solver", newton_solver_name(m.analysis.newton_solver)}, {"event_window", m.analysis.event_window}};
   s["complete"] = r.complete;
   if (!r.complete) s["failure"] = r.failure;
   s["t_reached"] = r.t_reached;

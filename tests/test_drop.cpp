@@ -12,6 +12,7 @@
 #include "core/grid_generator.hpp"
 #include "core/error.hpp"
 #include "io/model_reader.hpp"
+#include "io/model_writer.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -661,6 +662,22 @@ TEST(Events, WindowAppliesNearbyStopsTogetherAtItsEnd) {
     EXPECT_NEAR(events[3].t, second, 1e-9 * second) << "window " << window;
     EXPECT_EQ(r.restarts, window >= t_b - t_a ? 1 : 2) << "window " << window;
     EXPECT_LT(r.energy.balance_error, 1e-8);
+  }
+}
+
+TEST(Events, WindowIsReadCheckedAndWrittenBack) {
+  // analysis.event_window: default 0, a negative value is an error naming the key, and the
+  // model writer writes it back.
+  const std::string head = "units: ips\nnodes: {1: [0, 0]}\nmasses: [{node: 1, weight: 20}]\n";
+  EXPECT_EQ(read_model_text(head + "analysis: {t_end: 0.01, output_interval: 1e-3}\n").model.analysis.event_window, 0.0);
+  const Model m = read_model_text(head + "analysis: {t_end: 0.01, output_interval: 1e-3, event_window: 2.5e-5}\n").model;
+  EXPECT_EQ(m.analysis.event_window, 2.5e-5);
+  EXPECT_EQ(read_model_text(model_yaml(m)).model.analysis.event_window, 2.5e-5);
+  try {
+    read_model_text(head + "analysis: {t_end: 0.01, output_interval: 1e-3, event_window: -1}\n", "w.yaml");
+    ADD_FAILURE() << "a negative window was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis.event_window"), std::string::npos) << e.what();
   }
 }
 
