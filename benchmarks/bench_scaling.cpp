@@ -321,7 +321,7 @@ int run_parent(const std::vector<int>& sizes, int reps, const Limits& up_to, con
   }
   md << "\nEvents and Newton systems of the 20-ms bdf drops: `auto` (CG where it pays, else CHOLMOD) and `direct` "
         "(CHOLMOD only). Contacts at t = 0 are events without a restart; within 20 ms only pads near the edges stop. "
-        "Then " << 1e3 * kEventsTEnd << " ms, past every pad's stop: `stops` (the family: symmetric pads stop in groups) "
+        "Then " << 1e3 * kEventsTEnd << " ms, past every pad's stop: `stops` (the family, whose symmetric pads stop in small groups) "
         "and `spread` (pad forces +-" << 100 * kSpread << " %, so that every pad stops at its own time):\n\n"
      << "| grid | pads | events | restarts | steps | CG solves (iterations) | factorizations | auto s | direct s "
         "(factorizations) | stops s (events, restarts, steps) | spread s (events, restarts, steps) |\n"
