@@ -222,23 +222,16 @@ DropResult simulate(DropProblem& problem, const DropObserver& observer) {
       if (r == StepResult::root) {
         found = integ.roots_found();
         if (an.event_window > 0) {
-          bool other = false;
-          for (std::size_t k = 0; k < found.size(); ++k) {
-            if (found[k] <= 0) continue;
-            if (problem.stop_root(static_cast<int>(k))) {
-              pending[k] = 1;
-              found[k] = 0;
-            } else {
-              other = true;
-            }
-          }
-          const bool window_ahead = has_pending || t + an.event_window > integ.internal_time();
-          if (!other && window_ahead) {
+          bool stops = false, other = false;
+          for (std::size_t k = 0; k < found.size(); ++k)
+            if (found[k] > 0) (problem.stop_root(static_cast<int>(k)) ? stops : other) = true;
+          // Only stops, and a window that can still be stopped at: they wait.
+          if (stops && !other && (has_pending || t + an.event_window > integ.internal_time())) {
+            for (std::size_t k = 0; k < found.size(); ++k)
+              if (found[k] > 0) pending[k] = 1;
             if (!has_pending) integ.set_stop_time(t + an.event_window);
             has_pending = true;
             found.clear();
-          } else if (!has_pending) {
-            found = integ.roots_found();  // applied now, as without a window
           }
         }
       } else if (r == StepResult::stop && has_pending) {
