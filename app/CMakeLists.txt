@@ -1,4 +1,9 @@
-# The dropgrid command-line program.
+# The dropgrid command-line program, and the process policy it shares with the benchmark
+# programs (huge pages: a re-exec at start-up), which the libraries never do on their own.
+add_library(dropgrid_process STATIC huge_pages.cpp)
+target_include_directories(dropgrid_process PUBLIC ${PROJECT_SOURCE_DIR})
+dropgrid_target_defaults(dropgrid_process)
+
 add_executable(dropgrid main.cpp modes_command.cpp run_command.cpp plot_command.cpp report_command.cpp generate_command.cpp)
-target_link_libraries(dropgrid PRIVATE dropgrid_io CLI11::CLI11)
+target_link_libraries(dropgrid PRIVATE dropgrid_io dropgrid_generators dropgrid_process CLI11::CLI11)
 dropgrid_target_defaults(dropgrid)

@@ -57,9 +57,9 @@ int run_report(const ReportArgs& args);
 
 }  // namespace dropgrid::app
 
-#include "core/grid_generator.hpp"
-#include "core/ladder_generator.hpp"
-#include "core/platform_generator.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/generators/ladder_generator.hpp"
+#include "core/generators/platform_generator.hpp"
 
 namespace dropgrid::app {
 

@@ -6,7 +6,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
-#include "core/huge_pages.hpp"
+#include "app/huge_pages.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {

@@ -4,8 +4,8 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
-#include "core/modal_analysis.hpp"
-#include "core/structural_system.hpp"
+#include "core/structure/modal_analysis.hpp"
+#include "core/structure/structural_system.hpp"
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
 #include "io/modes_writer.hpp"

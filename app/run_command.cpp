@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "app/commands.hpp"
-#include "core/drop_simulation.hpp"
+#include "core/drop/drop_simulation.hpp"
 #include "core/error.hpp"
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"

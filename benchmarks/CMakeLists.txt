@@ -3,18 +3,18 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_foundation bench_foundation.cpp peak_memory.cpp benchmark_main.cpp)
 target_include_directories(bench_foundation PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench_foundation PRIVATE dropgrid_core benchmark::benchmark OpenMP::OpenMP_CXX)
+target_link_libraries(bench_foundation PRIVATE dropgrid_generators dropgrid_process benchmark::benchmark OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_foundation)
 
 add_executable(bench_drop bench_drop.cpp benchmark_main.cpp)
 target_include_directories(bench_drop PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_drop PRIVATE DROPGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(bench_drop PRIVATE dropgrid_io dropgrid_core benchmark::benchmark OpenMP::OpenMP_CXX)
+target_link_libraries(bench_drop PRIVATE dropgrid_io dropgrid_generators dropgrid_process benchmark::benchmark OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_drop)
 
 # Scaling from 10 x 10 to 584 x 584 grids (issue 4): CSV and markdown tables, growth exponents.
 #   ./benchmarks/bench_scaling --out scaling      (see the header of bench_scaling.cpp)
 add_executable(bench_scaling bench_scaling.cpp dense_baseline.cpp stream_triad.cpp peak_memory.cpp)
 target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench_scaling PRIVATE dropgrid_core OpenMP::OpenMP_CXX)
+target_link_libraries(bench_scaling PRIVATE dropgrid_generators dropgrid_process OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_scaling)

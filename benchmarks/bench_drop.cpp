@@ -8,8 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/drop_simulation.hpp"
-#include "core/grid_generator.hpp"
+#include "core/drop/drop_simulation.hpp"
+#include "core/generators/grid_generator.hpp"
 #include "io/model_reader.hpp"
 
 namespace dropgrid {

@@ -11,11 +11,11 @@
 #include <benchmark/benchmark.h>
 
 #include "benchmarks/peak_memory.hpp"
-#include "core/assembly.hpp"
-#include "core/condensed_stiffness.hpp"
-#include "core/grid_generator.hpp"
-#include "core/modal_analysis.hpp"
-#include "core/structural_system.hpp"
+#include "core/model/assembly.hpp"
+#include "core/structure/condensed_stiffness.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/structure/modal_analysis.hpp"
+#include "core/structure/structural_system.hpp"
 
 namespace dropgrid {
 namespace {

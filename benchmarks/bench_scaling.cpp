@@ -45,11 +45,11 @@
 #include "benchmarks/growth_fit.hpp"
 #include "benchmarks/peak_memory.hpp"
 #include "benchmarks/stream_triad.hpp"
-#include "core/assembly.hpp"
-#include "core/drop_simulation.hpp"
-#include "core/grid_generator.hpp"
-#include "core/huge_pages.hpp"
-#include "core/sparse_kernels.hpp"
+#include "core/model/assembly.hpp"
+#include "core/drop/drop_simulation.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "app/huge_pages.hpp"
+#include "core/linalg/sparse_kernels.hpp"
 
 namespace dropgrid::bench {
 namespace {

@@ -1,8 +1,8 @@
 // main() of dropgrid's benchmark programs: huge pages as in the dropgrid program (see
-// core/huge_pages.hpp), then Google Benchmark.
+// app/huge_pages.hpp), then Google Benchmark.
 #include <benchmark/benchmark.h>
 
-#include "core/huge_pages.hpp"
+#include "app/huge_pages.hpp"
 
 int main(int argc, char** argv) {
   dropgrid::enable_huge_pages(argc, argv);

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "core/sundials/time_integrator.hpp"
+#include "core/ode/time_integrator.hpp"
 
 namespace dropgrid::bench {
 

@@ -9,8 +9,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "core/ode_system.hpp"
-#include "core/structural_system.hpp"
+#include "core/ode/ode_system.hpp"
+#include "core/structure/structural_system.hpp"
 
 namespace dropgrid::bench {
 

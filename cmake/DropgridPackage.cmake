@@ -5,14 +5,14 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set_target_properties(dropgrid_sundials PROPERTIES EXPORT_NAME sundials)
-install(TARGETS dropgrid_elements dropgrid_core dropgrid_io dropgrid_sundials dropgrid
+install(TARGETS dropgrid_elements dropgrid_core dropgrid_generators dropgrid_io dropgrid_sundials dropgrid
         EXPORT dropgridTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(layer elements core io)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dropgrid/${layer}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "sundials" EXCLUDE)  # core/ode/sundials/: internal
 endforeach()
 install(EXPORT dropgridTargets NAMESPACE dropgrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dropgrid)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/dropgridConfig.cmake.in

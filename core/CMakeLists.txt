@@ -1,16 +1,24 @@
-# Core library: model, DOFs, assembly, CHOLMOD condensation, modal analysis (later: integrators).
-# Never includes io/.
+# Core library, in rooms (docs/architecture.md): linalg/ (sparse kernels, CHOLMOD, supernodal and
+# block solves, CG, threads) <- model/ (model data, validation, DOFs, assembly) <- structure/
+# (the condensed structure, modes) <- drop/ (pads, impact equations, the run), with ode/ (the ODE
+# contract and the one SUNDIALS adapter) beside them. Never includes io/. SUNDIALS is linked
+# PRIVATE: no installed header names a SUNDIALS type (core/ode/sundials/ is internal).
 add_library(dropgrid_core
-  model.cpp element_list.cpp dof_map.cpp parallel.cpp assembly.cpp sparse_kernels.cpp
-  partitioned_matrix.cpp sparse_cholesky.cpp condensed_stiffness.cpp dense_condensation.cpp
-  structural_system.cpp supernodal_solve.cpp block_cholesky.cpp modal_analysis.cpp grid_generator.cpp ladder_generator.cpp
-  platform_generator.cpp report_rule_pads.cpp blas_threads.cpp huge_pages.cpp
-  conjugate_gradient.cpp cushion_pad.cpp drop_problem.cpp drop_simulation.cpp sundials/time_integrator.cpp sundials/vector_kernels.cpp)
+  linalg/parallel.cpp linalg/blas_threads.cpp linalg/sparse_kernels.cpp linalg/sparse_cholesky.cpp
+  linalg/supernodal_solve.cpp linalg/block_cholesky.cpp linalg/conjugate_gradient.cpp
+  model/model.cpp model/validate.cpp model/element_list.cpp model/dof_map.cpp model/assembly.cpp
+  model/partitioned_matrix.cpp
+  structure/condensed_stiffness.cpp structure/dense_condensation.cpp structure/structural_system.cpp
+  structure/modal_analysis.cpp
+  ode/time_integrator.cpp ode/sundials/vector_kernels.cpp
+  drop/cushion_pad.cpp drop/drop_problem.cpp drop/drop_simulation.cpp)
 add_library(dropgrid::core ALIAS dropgrid_core)
 target_include_directories(dropgrid_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dropgrid>)
 target_link_libraries(dropgrid_core
-  PUBLIC dropgrid_elements Eigen3::Eigen dropgrid_sundials
-  PRIVATE CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+  PUBLIC dropgrid_elements Eigen3::Eigen
+  PRIVATE dropgrid_sundials CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 dropgrid_target_defaults(dropgrid_core)
 set_target_properties(dropgrid_core PROPERTIES EXPORT_NAME core)
+
+add_subdirectory(generators)

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/error.hpp"
+#include "core/model/validate.hpp"
 #include "io/yaml_field.hpp"
 
 namespace dropgrid {
@@ -354,6 +356,11 @@ LoadedModel read_model_text(const std::string& text, const std::string& file_nam
     throw InputError(format_problem(file_name, at, "", "YAML syntax error: " + e.msg));
   }
   Reader(loaded.model, loaded.sources).read(root);
+  try {
+    validate(loaded.model);  // the same check as for a model built in code; the reader found most already
+  } catch (const ModelError& e) {
+    throw InputError(loaded.sources.format(e));
+  }
   return loaded;
 }
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "io/source_map.hpp"
 
 namespace dropgrid {

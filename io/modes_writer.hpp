@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/modal_analysis.hpp"
-#include "core/structural_system.hpp"
+#include "core/structure/modal_analysis.hpp"
+#include "core/structure/structural_system.hpp"
 
 namespace dropgrid {
 

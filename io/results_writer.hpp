@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/drop_simulation.hpp"
+#include "core/drop/drop_simulation.hpp"
 
 namespace dropgrid {
 

@@ -4,7 +4,7 @@ include(GoogleTest)
 
 function(dropgrid_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE dropgrid_io dropgrid_core GTest::gtest_main OpenMP::OpenMP_CXX)
+  target_link_libraries(${name} PRIVATE dropgrid_io dropgrid_generators GTest::gtest_main OpenMP::OpenMP_CXX)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DROPGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dropgrid_target_defaults(${name})
@@ -18,6 +18,7 @@ dropgrid_add_test(test_block_cholesky test_block_cholesky.cpp)
 dropgrid_add_test(test_supernodal_solve test_supernodal_solve.cpp)
 dropgrid_add_test(test_modes test_modes.cpp)
 dropgrid_add_test(test_vector_kernels test_vector_kernels.cpp)
+target_link_libraries(test_vector_kernels PRIVATE dropgrid_sundials)  # tests an internal header
 
 dropgrid_add_test(test_model_reader test_model_reader.cpp)
 dropgrid_add_test(test_results_io test_results_io.cpp)

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 
 namespace dropgrid::testing {
 

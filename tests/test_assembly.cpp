@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
-#include "core/assembly.hpp"
-#include "core/dof_map.hpp"
-#include "core/grid_generator.hpp"
+#include "core/model/assembly.hpp"
+#include "core/model/dof_map.hpp"
+#include "core/generators/grid_generator.hpp"
 #include "elements/grid_member.hpp"
 #include "tests/model_builders.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "core/block_cholesky.hpp"
-#include "core/parallel.hpp"
+#include "core/linalg/block_cholesky.hpp"
+#include "core/linalg/parallel.hpp"
 
 namespace dropgrid {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <Eigen/Dense>
 
-#include "core/dense_condensation.hpp"
+#include "core/structure/dense_condensation.hpp"
 #include "core/error.hpp"
-#include "core/grid_generator.hpp"
-#include "core/structural_system.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/structure/structural_system.hpp"
 #include "tests/model_builders.hpp"
 
 namespace dropgrid {

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/drop_simulation.hpp"
-#include "core/grid_generator.hpp"
-#include "core/ladder_generator.hpp"
-#include "core/platform_generator.hpp"
+#include "core/error.hpp"
+#include "core/drop/drop_simulation.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/generators/ladder_generator.hpp"
+#include "core/generators/platform_generator.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
 
@@ -148,16 +149,16 @@ TEST(PlatformGenerator, CarriesTheVehicleAndSizesThePadsForBoth) {
   expect_same_model(m, read_model_text(model_yaml(m), "platform.yaml").model);
   PlatformSpec too_small;
   too_small.length = 100;
-  EXPECT_THROW(make_platform_model(too_small), std::invalid_argument);
+  EXPECT_THROW(make_platform_model(too_small), ModelError);
 }
 
 TEST(LadderGenerator, RejectsFramesThatCannotBe) {
   LadderSpec s;
   s.front_axle = 400;
-  EXPECT_THROW(make_ladder_model(s), std::invalid_argument);
+  EXPECT_THROW(make_ladder_model(s), ModelError);
   s = {};
   s.node_spacing = 0.1;
-  EXPECT_THROW(make_ladder_model(s), std::invalid_argument);
+  EXPECT_THROW(make_ladder_model(s), ModelError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/structural_system.hpp"
+#include "core/structure/structural_system.hpp"
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
 

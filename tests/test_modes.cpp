@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/dense_condensation.hpp"
-#include "core/grid_generator.hpp"
-#include "core/modal_analysis.hpp"
+#include "core/structure/dense_condensation.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/structure/modal_analysis.hpp"
 #include "tests/model_builders.hpp"
 
 namespace dropgrid {

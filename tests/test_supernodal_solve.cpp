@@ -3,7 +3,7 @@
 // and 5 right-hand sides (the fixed-width and the general code paths).
 #include <gtest/gtest.h>
 
-#include "core/sparse_cholesky.hpp"
+#include "core/linalg/sparse_cholesky.hpp"
 
 namespace dropgrid {
 namespace {

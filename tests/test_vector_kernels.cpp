@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "core/parallel.hpp"
-#include "core/sundials/vector_kernels.hpp"
+#include "core/linalg/parallel.hpp"
+#include "core/ode/sundials/vector_kernels.hpp"
 
 namespace dropgrid {
 namespace {

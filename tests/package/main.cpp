@@ -2,8 +2,8 @@
 // which must be 3 (translation and two tilts of a free plane grid).
 #include <cstdio>
 
-#include "core/grid_generator.hpp"
-#include "core/modal_analysis.hpp"
+#include "core/generators/grid_generator.hpp"
+#include "core/structure/modal_analysis.hpp"
 
 int main() {
   const dropgrid::Model m = dropgrid::make_grid_model({.nx = 4, .ny = 3});

@@ -1,0 +1,232 @@
+#include "core/drop/cushion_pad.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace dropgrid {
+
+const char* pad_state_name(PadState s) {
+  switch (s) {
+    case PadState::free: return "free";
+    case PadState::elastic: return "elastic";
+    case PadState::crushing: return "crushing";
+    case PadState::unloaded: return "unloaded";
+    case PadState::bottomed: return "bottomed";
+    case PadState::off: return "off";
+  }
+  return "?";
+}
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+double CrushForce::operator()(double delta) const {
+  if (curve.empty()) return constant + (bottom_slope > 0 && delta > stroke ? bottom_slope * (delta - stroke) : 0.0);
+  const double strain = std::max(0.0, delta / thickness);
+  std::size_t k = 1;
+  while (k + 1 < curve.size() && strain > curve[k].first) ++k;
+  const auto [e0, s0] = curve[k - 1];
+  const auto [e1, s1] = curve[k];
+  return area * (s0 + (s1 - s0) * (strain - e0) / (e1 - e0));
+}
+
+double CrushForce::slope(double delta) const {
+  if (curve.empty()) return bottom_slope > 0 && delta >= stroke ? bottom_slope : 0.0;
+  const double strain = std::max(0.0, delta / thickness);
+  std::size_t k = 1;
+  while (k + 1 < curve.size() && strain >= curve[k].first) ++k;
+  const auto [e0, s0] = curve[k - 1];
+  const auto [e1, s1] = curve[k];
+  return area / thickness * (s1 - s0) / (e1 - e0);
+}
+
+double CrushForce::next_break(double delta) const {
+  if (curve.empty()) return bottom_slope > 0 && delta < stroke ? stroke : kInf;
+  for (std::size_t k = 1; k + 1 < curve.size(); ++k)
+    if (curve[k].first * thickness > delta) return curve[k].first * thickness;
+  return kInf;
+}
+
+CushionPad::CushionPad(const Model& model, int index) {
+  const Cushion& c = model.cushions[static_cast<std::size_t>(index)];
+  const std::string key = "cushions[" + std::to_string(index) + "]";
+  node_ = c.node;
+  node_id_ = model.nodes[static_cast<std::size_t>(c.node)].id;
+  law_ = c.law.value_or(model.analysis.cushion_law);
+  gap_ = c.gap;
+  stroke_ = c.stroke;
+  if (c.force) {
+    envelope_.constant = *c.force;
+  } else {
+    const CushionMaterial& m = model.cushion_materials[static_cast<std::size_t>(c.material)];
+    envelope_.area = *c.area;
+    envelope_.thickness = *c.thickness;
+    if (!m.curve.empty())
+      envelope_.curve = m.curve;
+    else
+      envelope_.constant = *m.stress * *c.area;
+    if (law_ == CushionLaw::elastic_plastic) {
+      k_ = ke_ = *m.modulus * *c.area / *c.thickness;
+      if (m.curve.empty() && c.stroke) {  // plateau, stiffening past the stroke
+        envelope_.stroke = *c.stroke;
+        envelope_.bottom_slope = k_;
+      }
+    }
+  }
+}
+
+double CushionPad::crush(double w) const {
+  switch (state_) {
+    case PadState::free: return (law_ == CushionLaw::elastic_plastic ? c_ : 0.0) + 0.0;
+    case PadState::off: return frozen_crush_ + 0.0;  // + 0.0: never print -0
+    default: return compression(w) + 0.0;
+  }
+}
+
+double CushionPad::force(double delta) const {
+  if (on_envelope()) return envelope_(delta);
+  if (on_elastic_line()) return std::max(0.0, ke_ * (delta - c_));
+  return 0.0;
+}
+
+double CushionPad::tangent(double delta) const {
+  if (on_envelope()) return law_ == CushionLaw::report ? 0.0 : envelope_.slope(delta);
+  if (on_elastic_line()) return ke_;
+  return 0.0;
+}
+
+std::pair<double, double> CushionPad::affine(double delta) const {
+  if (on_elastic_line()) return {-ke_ * c_, ke_};
+  if (on_envelope()) {
+    const double slope = law_ == CushionLaw::report ? 0.0 : envelope_.slope(delta);
+    return {envelope_(delta) - slope * delta, slope};
+  }
+  return {0.0, 0.0};
+}
+
+bool CushionPad::softening() const {
+  for (std::size_t k = 1; k < envelope_.curve.size(); ++k)
+    if (envelope_.curve[k].second < envelope_.curve[k - 1].second) return true;
+  return false;
+}
+
+void CushionPad::roots(double w, double v, double* g) const {
+  const double delta = compression(w);
+  g[0] = g[1] = g[2] = 1.0;
+  if (law_ == CushionLaw::report) {
+    if (state_ == PadState::free) g[0] = delta;  // contact
+    if (on_envelope()) {
+      g[0] = v;  // stop: the node's velocity rises through 0
+      if (stroke_ && !bottomed_) g[1] = delta - *stroke_;
+    }
+    return;
+  }
+  switch (state_) {
+    case PadState::free: g[0] = delta - c_; break;  // (re)contact
+    case PadState::elastic:
+    case PadState::unloaded:
+      g[0] = ke_ * (delta - c_) - envelope_(delta);  // yield onto the envelope
+      g[1] = c_ - delta;                             // separation (F reaches 0)
+      if (!stop_time_) g[2] = v;                     // first stop, elastic
+      break;
+    case PadState::crushing:
+    case PadState::bottomed: {
+      g[0] = v;  // the node turns up: unload
+      if (stroke_ && !bottomed_) g[1] = delta - *stroke_;
+      // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
+      // massless node every change of slope is a root.
+      const double b = envelope_.next_break(delta);
+      if (std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_)) g[2] = delta - b;
+      break;
+    }
+    default: break;
+  }
+}
+
+void CushionPad::settle(double delta) {
+  if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) && envelope_.slope(delta) < ke_) state_ = envelope_state();
+}
+
+CushionPad::Change CushionPad::start(double w, double v) {
+  const double delta = compression(w);
+  if (delta < 0 || (delta == 0 && v >= 0)) return std::nullopt;  // clear of the ground, or leaving it
+  const PadState from = state_;
+  contacted_ = true;
+  if (law_ == CushionLaw::report) {
+    state_ = v < 0 ? PadState::crushing : PadState::off;
+    frozen_crush_ = delta;
+  } else {
+    state_ = PadState::elastic;
+    settle(delta);
+  }
+  return std::make_pair(from, state_);
+}
+
+CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
+  const PadState from = state_;
+  const double delta = compression(w);
+  if (law_ == CushionLaw::report) {
+    if (slot == 0 && state_ == PadState::free) {
+      contacted_ = true;
+      state_ = v < 0 ? PadState::crushing : PadState::off;
+      frozen_crush_ = delta;
+    } else if (slot == 0 && on_envelope()) {
+      state_ = PadState::off;
+      frozen_crush_ = delta;
+      if (!stop_time_) stop_time_ = t;
+    } else if (slot == 1 && state_ == PadState::crushing && !bottomed_) {
+      bottomed_ = true;
+      state_ = PadState::bottomed;
+    } else {
+      return std::nullopt;
+    }
+    return std::make_pair(from, state_);
+  }
+
+  switch (state_) {
+    case PadState::free:
+      if (slot != 0) return std::nullopt;
+      state_ = contacted_ ? PadState::unloaded : PadState::elastic;
+      contacted_ = true;
+      settle(delta);
+      break;
+    case PadState::elastic:
+    case PadState::unloaded:
+      if (slot == 0) {
+        state_ = envelope_state();
+      } else if (slot == 1) {
+        state_ = PadState::free;
+      } else {
+        if (!stop_time_) stop_time_ = t;  // the node stopped on the elastic line: no state change
+        return std::nullopt;
+      }
+      break;
+    case PadState::crushing:
+    case PadState::bottomed:
+      if (slot == 0) {  // unload along a new elastic line through the current point
+        if (!stop_time_) stop_time_ = t;
+        const double f = envelope_(delta);
+        ke_ = std::max(k_, envelope_.slope(delta));
+        c_ = delta - f / ke_;
+        state_ = PadState::unloaded;
+      } else if (slot == 1) {
+        bottomed_ = true;
+        state_ = PadState::bottomed;
+      } else if (envelope_.slope(delta) > ke_) {  // steeper than the elastic line: keep to the line
+        c_ = delta - envelope_(delta) / ke_;
+        state_ = PadState::unloaded;
+      } else {
+        return std::nullopt;  // a change of slope only (massless node: the caller refactors)
+      }
+      break;
+    default: return std::nullopt;
+  }
+  if (state_ == from) return std::nullopt;
+  return std::make_pair(from, state_);
+}
+
+}  // namespace dropgrid

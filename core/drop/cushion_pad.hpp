@@ -1,0 +1,110 @@
+// CushionPad: one crushable pad between a node and the rigid ground, as a small state machine
+// (model-format.md, "Cushion laws"). The pad's compression is delta = -(w + gap), positive when
+// squeezed; its force pushes the node up.
+//
+// Law `report` (TR 70-55-AD): from contact the pad pushes with its crush force while the node
+// moves down; the first time the node's velocity reaches zero the force vanishes for good.
+// Reaching the stroke only marks the pad `bottomed`.
+//
+// Law `elastic_plastic`: elastic line F = ke (delta - c) (ke = k = modulus area / thickness at
+// first, permanent set c = 0) up to the envelope F_env(delta) (area x curve, or the plateau
+// stress x area up to the stroke and F_crush + k (delta - stroke) beyond); on the envelope the pad
+// crushes and c grows. When the node turns up on the envelope, ke = max(k, envelope slope) and
+// c = delta - F / ke: the pad unloads and reloads along that line, separates at delta = c and
+// comes back into contact there.
+//
+// Every state change is where a root function rises through zero, so the integrator's
+// root-finding (direction +1) finds it exactly. Each pad owns kRootsPerPad root slots; a slot
+// that cannot fire returns 1. The first stop of the node after contact is also a root (it sets
+// stop_time without changing the state when the pad is elastic).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/model/model.hpp"
+
+namespace dropgrid {
+
+enum class PadState { free, elastic, crushing, unloaded, bottomed, off };
+const char* pad_state_name(PadState s);
+
+/// Envelope force as a function of compression: a plateau (constant, optionally stiffening with
+/// slope `bottom_slope` beyond `stroke`) or area x curve(delta / thickness), piecewise linear with
+/// the last segment extended.
+struct CrushForce {
+  double constant = 0;
+  std::vector<std::pair<double, double>> curve;  // (strain, stress)
+  double area = 0, thickness = 0;
+  double stroke = 0, bottom_slope = 0;           // plateau only; bottom_slope 0 = none
+  double operator()(double delta) const;
+  /// dF/d delta just above delta.
+  double slope(double delta) const;
+  /// Smallest compression above delta where the slope changes (infinity if none).
+  double next_break(double delta) const;
+};
+
+class CushionPad {
+ public:
+  static constexpr int kRootsPerPad = 3;
+
+  /// Builds pad `index` of the model. Throws ModelError for what this version cannot do.
+  CushionPad(const Model& model, int index);
+
+  int node() const { return node_; }
+  int node_id() const { return node_id_; }
+  PadState state() const { return state_; }
+  CushionLaw law() const { return law_; }
+  bool bottomed() const { return bottomed_; }
+  double gap() const { return gap_; }
+  std::optional<double> stop_time() const { return stop_time_; }
+
+  double compression(double w) const { return -(w + gap_); }
+  /// Compression for the history: delta in contact, c when separated, frozen after a report stop.
+  double crush(double w) const;
+  /// Upward force on the node for compression delta in the current state.
+  double force(double delta) const;
+  /// dF/d delta in the current state (for the Newton matrix).
+  double tangent(double delta) const;
+  /// The force as F = A + s delta, exact on the current linear piece of the law around delta
+  /// (pads on massless nodes are solved with the static equations, piece by piece).
+  std::pair<double, double> affine(double delta) const;
+  /// Makes every slope change of the envelope a root (for pads on massless nodes).
+  void track_breaks(bool on) { track_breaks_ = on; }
+  /// Whether the envelope ever softens (a decreasing piece).
+  bool softening() const;
+  /// Root functions for node displacement w and velocity v.
+  void roots(double w, double v, double* g) const;
+
+  using Change = std::optional<std::pair<PadState, PadState>>;
+  /// State at t = 0 from the initial displacement and velocity; returns the change, if any.
+  Change start(double w, double v);
+  /// Applies the change signalled by root slot `slot` at time t and (w, v); returns it.
+  Change on_root(int slot, double t, double w, double v);
+  /// Whether root slot `slot` is now the stop on the envelope (the node's velocity rising
+  /// through 0), the one change analysis.event_window may take a little early.
+  bool stop_slot(int slot) const { return slot == 0 && on_envelope(); }
+
+ private:
+  bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
+  bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
+  PadState envelope_state() const { return bottomed_ ? PadState::bottomed : PadState::crushing; }
+  // After contact or a return to the elastic line: go on the envelope at once when the elastic
+  // line would rise above it.
+  void settle(double delta);
+
+  int node_, node_id_;
+  CushionLaw law_;
+  double gap_;
+  std::optional<double> stroke_;
+  CrushForce envelope_;
+  double k_ = 0, ke_ = 0, c_ = 0;  // elastic_plastic
+  PadState state_ = PadState::free;
+  bool bottomed_ = false, contacted_ = false, track_breaks_ = false;
+  double frozen_crush_ = 0;
+  std::optional<double> stop_time_;
+};
+
+}  // namespace dropgrid

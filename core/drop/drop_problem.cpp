@@ -1,0 +1,423 @@
+#include "core/drop/drop_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/model/assembly.hpp"
+#include "core/linalg/conjugate_gradient.hpp"
+#include "core/error.hpp"
+#include "core/linalg/sparse_kernels.hpp"
+
+namespace dropgrid {
+
+DropProblem::DropProblem(StructuralSystem& system)
+    : system_(&system),
+      cs_(&system.condensed()),
+      n1_(system.n_massed()),
+      n2_(system.n_massless()),
+      m_(system.condensed_mass()),
+      alpha_(system.model().damping.alpha),
+      beta_(system.model().damping.beta),
+      k22p_factor_(system.options().ordering),
+      newton_factor_(system.options().ordering) {
+  const Model& model = system.model();
+  const DofMap& dofs = system.dofs();
+  // Gravity on every massed w, plus the constant loads.
+  f_const_ = system.loads();
+  for (int i = 0; i < n1_; ++i)
+    if (dofs.dof(i).dof == Dof::w) f_const_(i) -= m_(i) * model.gravity;
+
+  c_d_ = symmetric_from_lower(SparseMatrix(system.damping_lower().topLeftCorner(n1_, n1_)));
+  has_dashpots_ = c_d_.nonZeros() > 0 && c_d_.cwiseAbs().sum() > 0;
+
+  for (int p = 0; p < static_cast<int>(model.cushions.size()); ++p) {
+    pads_.emplace_back(model, p);
+    pad_eq_.push_back(dofs.index(pads_.back().node(), Dof::w));
+  }
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    if (pad_eq_[p] < n1_) continue;
+    // A pad on a massless node is part of the static problem K22 q2 = f2 - K21 q: solved piece
+    // by piece of its (hardening) law, each slope change an event.
+    if (pads_[p].softening())
+      throw ModelError("cushions[" + std::to_string(p) + "].material",
+                       "the crush curve of the pad on massless node " + std::to_string(pads_[p].node_id()) +
+                           " softens somewhere: the static problem would have no unique solution; give the node mass");
+    pads_[p].track_breaks(true);
+    massless_pads_.push_back(static_cast<int>(p));
+  }
+  const bool massless_pads = !massless_pads_.empty();
+  piece_.assign(pads_.size(), {0.0, 0.0});
+  const bool massless_loads = n2_ > 0 && f_const_.tail(n2_).cwiseAbs().maxCoeff() > 0;
+  need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
+
+  f_.resize(dofs.n_active());
+  rhs2_.resize(n2_);
+  q2_ = Vector::Zero(n2_);
+  v2_ = Vector::Zero(n2_);
+  r1_.resize(n1_);
+  kv_.resize(n1_);
+  cv_.resize(n1_);
+  x2_.resize(n2_, 2);
+  newton_rhs_.resize(dofs.n_active());
+  newton_kt_ = Vector::Zero(n1_);
+  pad_delta_.assign(pads_.size(), 0.0);
+
+  // Gershgorin bounds of M*^-1/2 X M*^-1/2 for X = K11 and C_d (both stored whole).
+  auto gershgorin = [&](const SparseMatrix& x) {
+    double g = 0;
+    for (int j = 0; j < x.outerSize(); ++j) {
+      double s = 0;
+      for (SparseMatrix::InnerIterator it(x, j); it; ++it) s += std::abs(it.value()) / std::sqrt(m_(it.row()) * m_(j));
+      g = std::max(g, s);
+    }
+    return g;
+  };
+  gershgorin_k_ = gershgorin(cs_->blocks().k11);
+  if (has_dashpots_) gershgorin_c_ = gershgorin(c_d_);
+}
+
+void DropProblem::total_force(const double* q, Vector& f) const {
+  f = f_const_;
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    if (eq < n1_) {
+      f(eq) += pads_[p].force(pads_[p].compression(q[eq]));
+    } else {
+      // F = A + s delta = (A - s gap) - s w: the constant part here, the stiffness s in K22'.
+      f(eq) += piece_[p].first - piece_[p].second * pads_[p].gap();
+    }
+  }
+}
+
+void DropProblem::update_pieces(const Vector& q2) {
+  if (massless_pads_.empty()) return;
+  bool changed = false, stiff = false;
+  for (int p : massless_pads_) {
+    const auto i = static_cast<std::size_t>(p);
+    const int e2 = pad_eq_[i] - n1_;
+    const auto piece = pads_[i].affine(pads_[i].compression(q2(e2)));
+    if (piece.second != piece_[i].second) changed = true;
+    if (piece.second != 0) stiff = true;
+    piece_[i] = piece;
+  }
+  pads_stiffen_ = stiff;
+  // Without pad stiffness K22' is K22 itself: its factor serves (massless_factor()).
+  if (!stiff || (!changed && k22p_factor_.factorized())) return;
+  SparseMatrix k = cs_->blocks().k22_lower;
+  for (int p : massless_pads_) {
+    const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
+    k.coeffRef(e2, e2) += piece_[static_cast<std::size_t>(p)].second;
+  }
+  if (!k22p_factor_.analyzed()) k22p_factor_.analyze(k);
+  if (!k22p_factor_.factorize(k).ok()) {
+    pads_stiffen_ = false;  // leave a usable factor (K22's) behind for the final report
+    throw SolverError("the massless DOFs with their pads are not positive definite");
+  }
+}
+
+BlockCholesky& DropProblem::massless_factor() {
+  return pads_stiffen_ ? k22p_factor_ : const_cast<BlockCholesky&>(cs_->k22_factor());
+}
+
+void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
+  if (n2_ == 0) return;
+  const PartitionedMatrix& b = cs_->blocks();
+  // Column 0: f2 - K21 q; column 1: -K21 v.
+  multiply_transposed(b.k12, q, x2_.col(0).data(), -1.0, 0.0);
+  x2_.col(0) += f.tail(n2_);
+  const int cols = want_v2 ? 2 : 1;
+  if (want_v2) multiply_transposed(b.k12, v, x2_.col(1).data(), -1.0, 0.0);
+  massless_factor().solve(x2_.data(), x2_.data(), cols);
+  q2_ = x2_.col(0);
+  if (want_v2) v2_ = x2_.col(1);
+}
+
+void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
+  const double* q = y;
+  const double* v = y + n1_;
+  const PartitionedMatrix& b = cs_->blocks();
+  total_force(q, f_);
+  massless(q, v, f_, need_v2_);
+
+  // r1 = f1 - K11 q - K12 q2
+  multiply_transposed(b.k11, q, r1_.data(), -1.0, 0.0);
+  r1_ += f_.head(n1_);
+  if (n2_ > 0) multiply_transposed(b.k21, q2_.data(), r1_.data(), -1.0, 1.0);
+
+  // Damping force C* v = alpha M v + beta K* v + C_d v.
+  cv_ = alpha_ * m_.cwiseProduct(Eigen::Map<const Vector>(v, n1_));
+  if (beta_ != 0) {
+    multiply_transposed(b.k11, v, kv_.data());
+    if (n2_ > 0) {
+      if (!pads_stiffen_) {
+        multiply_transposed(b.k21, v2_.data(), kv_.data(), 1.0, 1.0);
+      } else {  // Rayleigh's K* excludes the pads: its own massless velocities
+        Vector v2_free(n2_);
+        multiply_transposed(b.k12, v, v2_free.data(), -1.0, 0.0);
+        const_cast<BlockCholesky&>(cs_->k22_factor()).solve(v2_free.data(), v2_free.data());
+        multiply_transposed(b.k21, v2_free.data(), kv_.data(), 1.0, 1.0);
+      }
+    }
+    cv_ += beta_ * kv_;
+  }
+  if (has_dashpots_) multiply_transposed(c_d_, v, cv_.data(), 1.0, 1.0);
+
+  for (int i = 0; i < n1_; ++i) {
+    ydot[i] = v[i];
+    ydot[n1_ + i] = (r1_(i) - cv_(i)) / m_(i);
+  }
+  // Powers: of gravity and loads, of the nodes on the pads, of damping.
+  const Eigen::Map<const Vector> vm(v, n1_);
+  double p_ext = f_const_.head(n1_).dot(vm);
+  if (n2_ > 0 && need_v2_) p_ext += f_const_.tail(n2_).dot(v2_);
+  ydot[external_work_index()] = p_ext;
+  ydot[damping_index()] = vm.dot(cv_);
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
+    const double w = eq < n1_ ? q[eq] : q2_(eq - n1_);
+    pad_delta_[p] = pads_[p].compression(w);
+    ydot[pad_energy_index(static_cast<int>(p))] = -pads_[p].force(pad_delta_[p]) * vn;
+  }
+}
+
+void DropProblem::roots(double /*t*/, const double* y, double* g) {
+  const double* q = y;
+  const double* v = y + n1_;
+  bool solved = false;
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    double w, vn;
+    if (eq < n1_) {
+      w = q[eq];
+      vn = v[eq];
+    } else {
+      if (!solved) {
+        total_force(q, f_);
+        massless(q, v, f_, true);
+        solved = true;
+      }
+      w = q2_(eq - n1_);
+      vn = v2_(eq - n1_);
+    }
+    pads_[p].roots(w, vn, g + p * CushionPad::kRootsPerPad);
+  }
+}
+
+Vector DropProblem::start(std::vector<PadEvent>& events) {
+  const Model& model = system_->model();
+  const DofMap& dofs = system_->dofs();
+  Vector y = Vector::Zero(size());
+  for (int i = 0; i < n1_; ++i)
+    if (dofs.dof(i).dof == Dof::w) y(n1_ + i) = model.drop.velocity;
+  initial_kinetic_ = kinetic_energy(y.data());
+  // Pads in contact at impact. Massless nodes are still at 0 and move with the drop velocity
+  // (a rigid translation), so their state is decided like a massed node's.
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double v = dofs.dof(eq).dof == Dof::w ? model.drop.velocity : 0.0;
+    if (auto change = pads_[p].start(0.0, v)) events.push_back({0.0, pads_[p].node_id(), change->first, change->second});
+  }
+  // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0.
+  if (n2_ > 0) {
+    update_pieces(Vector::Zero(n2_));
+    total_force(y.data(), f_);
+    massless(y.data(), y.data() + n1_, f_, false);
+    y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
+    for (std::size_t p = 0; p < pads_.size(); ++p)
+      if (pad_eq_[p] >= n1_)
+        y(pad_energy_index(static_cast<int>(p))) -= 0.5 * pad_force(static_cast<int>(p), q2_(pad_eq_[p] - n1_)) * q2_(pad_eq_[p] - n1_);
+  }
+  return y;
+}
+
+std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* roots_found) {
+  std::vector<PadEvent> events;
+  const double* q = y;
+  const double* v = y + n1_;
+  // Massless state before the changes.
+  Vector q2_before, f2_before;
+  if (n2_ > 0) {
+    total_force(q, f_);
+    massless(q, v, f_, true);
+    q2_before = q2_;
+    f2_before = f_.tail(n2_);
+  }
+  std::vector<double> force_before(pads_.size());
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
+    force_before[p] = pad_force(static_cast<int>(p), w);
+  }
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
+    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
+    for (int s = 0; s < CushionPad::kRootsPerPad; ++s) {
+      if (roots_found[p * CushionPad::kRootsPerPad + s] <= 0) continue;  // only rising crossings
+      if (auto change = pads_[p].on_root(s, t, w, vn)) events.push_back({t, pads_[p].node_id(), change->first, change->second});
+    }
+  }
+  // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
+  if (n2_ > 0) update_pieces(q2_before);  // also after a change of slope without an event
+  if (n2_ > 0 && !events.empty()) {
+    total_force(q, f_);
+    massless(q, v, f_, false);
+    const Vector dq2 = q2_ - q2_before;
+    y[external_work_index()] += f_const_.tail(n2_).dot(dq2);
+    for (std::size_t p = 0; p < pads_.size(); ++p) {
+      const int eq = pad_eq_[p];
+      if (eq < n1_) continue;
+      const double after = pad_force(static_cast<int>(p), q2_(eq - n1_));
+      y[pad_energy_index(static_cast<int>(p))] -= 0.5 * (force_before[p] + after) * dq2(eq - n1_);
+    }
+  }
+  return events;
+}
+
+const Kinematics& DropProblem::kinematics(const double* y, const double* ydot) {
+  const int n = system_->dofs().n_active();
+  Kinematics& k = kinematics_;
+  k.u.resize(n);
+  k.v.resize(n);
+  k.a.resize(n);
+  k.u.head(n1_) = Eigen::Map<const Vector>(y, n1_);
+  k.v.head(n1_) = Eigen::Map<const Vector>(y + n1_, n1_);
+  k.a.head(n1_) = Eigen::Map<const Vector>(ydot + n1_, n1_);
+  if (n2_ > 0) {
+    total_force(y, f_);
+    Eigen::MatrixXd& x = x3_;
+    x.resize(n2_, 3);
+    const PartitionedMatrix& b = cs_->blocks();
+    multiply_transposed(b.k12, y, x.col(0).data(), -1.0, 0.0);
+    x.col(0) += f_.tail(n2_);
+    multiply_transposed(b.k12, y + n1_, x.col(1).data(), -1.0, 0.0);
+    multiply_transposed(b.k12, ydot + n1_, x.col(2).data(), -1.0, 0.0);
+    massless_factor().solve(x.data(), x.data(), 3);
+    k.u.tail(n2_) = x.col(0);
+    k.v.tail(n2_) = x.col(1);
+    k.a.tail(n2_) = x.col(2);
+  }
+  return k;
+}
+
+double DropProblem::kinetic_energy(const double* y) const {
+  const Eigen::Map<const Vector> v(y + n1_, n1_);
+  return 0.5 * v.dot(m_.cwiseProduct(v));
+}
+
+double DropProblem::strain_energy(const Vector& u) const {
+  const SparseMatrix& k = system_->stiffness_lower();
+  // uᵀ K u from the lower triangle: 2 * sum of off-diagonal products + diagonal ones.
+  double s = 0;
+  for (int j = 0; j < k.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(k, j); it; ++it)
+      s += (it.row() == j ? 1.0 : 2.0) * it.value() * u(it.row()) * u(j);
+  return 0.5 * s;
+}
+
+void DropProblem::pad_tangents(Vector& kt) const {
+  kt.setZero(n1_);
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) kt(pad_eq_[p]) += pads_[p].tangent(pad_delta_[p]);
+}
+
+void DropProblem::apply_condensed(const double* x, double* y) {
+  const PartitionedMatrix& b = cs_->blocks();
+  multiply_transposed(b.k11, x, y);
+  if (n2_ == 0) return;
+  cg_t2_.resize(n2_);
+  multiply_transposed(b.k12, x, cg_t2_.data());  // K21 x
+  massless_factor().solve(cg_t2_.data(), cg_t2_.data());
+  multiply_transposed(b.k21, cg_t2_.data(), y, -1.0, 1.0);
+}
+
+double DropProblem::newton_condition_bound(double gamma) const {
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  double kt_max = 0;
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) kt_max = std::max(kt_max, pads_[p].tangent(pad_delta_[p]) / m_(pad_eq_[p]));
+  return 1 + (c * gershgorin_k_ + gamma * gershgorin_c_ + gamma * gamma * kt_max) / a;
+}
+
+bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* x) {
+  if (cg_iteration_bound(newton_condition_bound(gamma), kIterativeTolerance) > kIterativeMaxIterations) return false;
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  pad_tangents(cg_kt_);
+  cg_kv_.resize(n1_);
+  const Eigen::Map<const Vector> bq(b, n1_), bv(b + n1_, n1_);
+  // S x_v = M b_v - gamma (K* + Kt) b_q; the b_q part vanishes once Newton has met q' = v.
+  cg_rhs_ = m_.cwiseProduct(bv);
+  if (n1_ > 0 && bq.cwiseAbs().maxCoeff() > 0) {
+    cg_x_.resize(n1_);
+    apply_condensed(b, cg_x_.data());
+    cg_rhs_ -= gamma * (cg_x_ + cg_kt_.cwiseProduct(bq));
+  }
+  const Vector inv_diag = (a * m_).cwiseInverse();
+  // Rayleigh's beta K* is the pad-free one: with stiff massless pads it is a product of its own.
+  const bool split_beta = beta_ != 0 && pads_stiffen_;
+  auto apply = [&](const double* p, double* y) {
+    apply_condensed(p, y);
+    const Eigen::Map<const Vector> pv(p, n1_);
+    Eigen::Map<Vector> yv(y, n1_);
+    if (split_beta) {
+      cs_->apply(p, cg_kv_.data());
+      yv = gamma * gamma * yv + gamma * beta_ * cg_kv_;
+    } else {
+      yv *= c;
+    }
+    yv += (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
+    if (has_dashpots_) multiply_transposed(c_d_, p, y, gamma, 1.0);
+  };
+  const CgResult r = conjugate_gradient(apply, inv_diag, cg_rhs_, cg_x_, kIterativeTolerance, kIterativeMaxIterations + 4);
+  cg_iterations_ += r.iterations;
+  if (!r.converged) return false;
+  for (int i = 0; i < n1_; ++i) {
+    x[n1_ + i] = cg_x_(i);
+    x[i] = b[i] + gamma * cg_x_(i);
+  }
+  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+  return true;
+}
+
+bool DropProblem::newton_setup(double gamma) {
+  const double a = 1 + gamma * alpha_;
+  const double c = gamma * beta_ + gamma * gamma;
+  SparseMatrix m = a * system_->mass_lower() + gamma * system_->damping_lower() + c * system_->stiffness_lower();
+  m.makeCompressed();
+  // Pads stiffen the massed DOF they sit on by their tangent dF/d(delta) (delta = -w).
+  pad_tangents(newton_kt_);
+  for (int i = 0; i < n1_; ++i)
+    if (newton_kt_(i) != 0) m.coeffRef(i, i) += gamma * gamma * newton_kt_(i);
+  for (int p : massless_pads_) {
+    const int eq = pad_eq_[static_cast<std::size_t>(p)];
+    const double kt = piece_[static_cast<std::size_t>(p)].second;
+    if (kt != 0) m.coeffRef(eq, eq) += gamma * gamma * kt;
+  }
+  if (!newton_analyzed_) {
+    newton_factor_.analyze(m);
+    newton_analyzed_ = true;
+  }
+  gamma_ = gamma;
+  return newton_factor_.factorize(m).ok();
+}
+
+void DropProblem::newton_solve(const double* b, double* x) {
+  const PartitionedMatrix& blk = cs_->blocks();
+  const double* bq = b;
+  const double* bv = b + n1_;
+  // r1 = M b_v - gamma K11 b_q;  r2 = -gamma K21 b_q
+  multiply_transposed(blk.k11, bq, newton_rhs_.data(), -gamma_, 0.0);
+  for (int i = 0; i < n1_; ++i) newton_rhs_(i) += m_(i) * bv[i] - gamma_ * newton_kt_(i) * bq[i];
+  if (n2_ > 0) multiply_transposed(blk.k12, bq, newton_rhs_.data() + n1_, -gamma_, 0.0);
+  newton_factor_.solve(newton_rhs_.data(), newton_rhs_.data());
+  for (int i = 0; i < n1_; ++i) {
+    x[n1_ + i] = newton_rhs_(i);
+    x[i] = bq[i] + gamma_ * newton_rhs_(i);
+  }
+  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,170 @@
+// DropProblem: the impact equations on the massed DOFs, as a first-order OdeSystem.
+//
+//   M* q'' + C* q' + K* q = F*(t, state),   C* = alpha M* + beta K* + C_d
+//
+// q are the massed DOFs (displacements relative to the instant of impact), M* the lumped mass,
+// K* the condensed stiffness, C_d the dashpots (both ends carry mass, so they act on massed DOFs
+// only). F* collects gravity (-m g on every massed w), constant loads and pad forces; forces f2
+// on massless DOFs are condensed. The massless DOFs follow quasi-statically:
+//   q2 = K22⁻¹ (f2 - K21 q),   and between force steps   v2 = q2' = -K22⁻¹ K21 v.
+// One two-column CHOLMOD solve per right-hand side gives both, and with them
+//   K* q - F* = K11 q + K12 q2 - f1,      K* v = K11 v + K12 v2.
+//
+// State y = [q (n1), v (n1), E_ext, E_damp, E_pad per pad]: the energy states integrate the
+// power of gravity and loads, of damping, and of each node on its pad, so that the balance
+// KE0 + E_ext = KE + SE + sum E_pad + E_damp measures the integration. Where a force on a massless
+// DOF steps, the jump of q2 is counted on the quasi-static path, 1/2 (F- + F+) dw.
+//
+// Pads on massless nodes enter the static problem: on each linear piece of its law a pad acts as
+// F = A + s delta, so K22' = K22 + diag(s) and the constants A join f2; every change of piece is
+// an event, where K22' is refactored. Rayleigh's K* keeps the pad-free K22.
+//
+// Newton matrix of an implicit step (gamma from the integrator):
+//   (I - gamma J) x = b  <=>  (a M* + gamma C_d + c K*) x_v = M* b_v - gamma K* b_q,
+//   x_q = b_q + gamma x_v,  a = 1 + gamma alpha,  c = gamma beta + gamma²,
+// and a M* + gamma C_d + c K* is the Schur complement of the sparse matrix
+//   A = [a M* + gamma C_d + c K11, c K12; c K21, c K22],
+// so x_v comes from one CHOLMOD solve A [x_v; y] = [M* b_v - gamma K11 b_q; -gamma K21 b_q]
+// (symbolic analysis once, numeric factorization at each newton_setup). Pads on massed DOFs add
+// their tangents Kt: gamma² Kt to the matrix and -gamma Kt b_q to the right-hand side.
+//
+// Small steps need no factorization at all: S = a M* + gamma C_d + c K* + gamma² Kt is then
+// close to its mass term, and conjugate gradients preconditioned by a M* solve it in a few K*
+// applications (newton_solve_iterative). Its condition number is at most 1 + lambda/a with
+//   lambda >= lambda_max(M*^-1/2 (gamma C_d + c K* + gamma² Kt) M*^-1/2),
+// bounded by Gershgorin's theorem on K11 (K* = K11 - K12 K22⁻¹ K21 <= K11) and C_d, row by row
+// once at construction, so the number of iterations is known before starting; beyond
+// kIterativeMaxIterations the integrator's factorization is used instead. Unlike the
+// factored matrix it is exact also with Rayleigh beta and stiff massless pads: beta's K* is then
+// the pad-free one, applied separately.
+#pragma once
+
+#include <vector>
+
+#include "core/drop/cushion_pad.hpp"
+#include "core/ode/ode_system.hpp"
+#include "core/structure/structural_system.hpp"
+
+namespace dropgrid {
+
+/// A pad state change.
+struct PadEvent {
+  double t = 0;
+  int node_id = 0;
+  PadState from = PadState::free, to = PadState::free;
+};
+
+/// Displacements, velocities and accelerations of every active DOF (DofMap numbering).
+struct Kinematics {
+  Vector u, v, a;
+};
+
+class DropProblem final : public OdeSystem {
+ public:
+  explicit DropProblem(StructuralSystem& system);
+
+  int size() const override { return 2 * n1_ + 2 + static_cast<int>(pads_.size()); }
+  int n1() const { return n1_; }
+  // Positions of the energy states in y.
+  int external_work_index() const { return 2 * n1_; }
+  int damping_index() const { return 2 * n1_ + 1; }
+  int pad_energy_index(int p) const { return 2 * n1_ + 2 + p; }
+  void rhs(double t, const double* y, double* ydot) override;
+  int root_count() const override { return static_cast<int>(pads_.size()) * CushionPad::kRootsPerPad; }
+  void roots(double t, const double* y, double* g) override;
+  bool newton_setup(double gamma) override;
+  void newton_solve(const double* b, double* x) override;
+  bool newton_solve_iterative(double gamma, const double* b, double* x) override;
+
+  /// Largest number of conjugate-gradient iterations newton_solve_iterative accepts (as
+  /// predicted from its bound); one iteration costs about one K* application.
+  static constexpr int kIterativeMaxIterations = 12;
+  /// Relative residual (preconditioned norm) at which its iterations stop.
+  static constexpr double kIterativeTolerance = 1e-10;
+  /// Conjugate-gradient iterations of newton_solve_iterative so far.
+  long cg_iterations() const { return cg_iterations_; }
+  /// The bound on the condition number of the Newton system at gamma (see above), for the
+  /// current pad tangents.
+  double newton_condition_bound(double gamma) const;
+
+  /// State at t = 0 (pads in contact start; massless DOFs jump to equilibrium) and its events.
+  Vector start(std::vector<PadEvent>& events);
+  /// Applies the state changes of the roots found at (t, y); updates the energy states in y for
+  /// jumps of massless DOFs. Returns the events (none when every root was spurious).
+  std::vector<PadEvent> handle_roots(double t, double* y, const int* roots_found);
+  /// Whether root k (of root_count()) is now a pad's stop on its envelope (CushionPad::stop_slot).
+  bool stop_root(int k) const {
+    return pads_[static_cast<std::size_t>(k / CushionPad::kRootsPerPad)].stop_slot(k % CushionPad::kRootsPerPad);
+  }
+
+  /// Every active DOF's displacement, velocity and acceleration at (y, y'). The reference stays
+  /// valid until the next call.
+  const Kinematics& kinematics(const double* y, const double* ydot);
+  /// The result of the last kinematics() call.
+  const Kinematics& last_kinematics() const { return kinematics_; }
+
+  const std::vector<CushionPad>& pads() const { return pads_; }
+  /// Equation number of pad p's node w.
+  int pad_equation(int p) const { return pad_eq_[static_cast<std::size_t>(p)]; }
+  double pad_force(int p, double w) const { return pads_[static_cast<std::size_t>(p)].force(pads_[static_cast<std::size_t>(p)].compression(w)); }
+
+  double kinetic_energy(const double* y) const;
+  /// Strain energy 1/2 uᵀ K u of the whole structure for displacements u (every active DOF).
+  double strain_energy(const Vector& u) const;
+  double initial_kinetic_energy() const { return initial_kinetic_; }
+  StructuralSystem& system() { return *system_; }
+  const StructuralSystem& system() const { return *system_; }
+
+ private:
+  // f = constant forces + pad forces, in DofMap numbering, for massed displacements q (pads on
+  // massless nodes have constant crush forces, so they need no q2).
+  void total_force(const double* q, Vector& f) const;
+  // Solves for q2 (and v2 when want_v2) from q, v and f.
+  void massless(const double* q, const double* v, const Vector& f, bool want_v2);
+  // Pads on massless nodes: the linear piece of each law at the massless displacements q2, and
+  // K22' = K22 + their stiffnesses, refactored when a stiffness changed.
+  void update_pieces(const Vector& q2);
+  BlockCholesky& massless_factor();
+  // y = K*' x with the current massless factor (K22 with the massless pads' stiffnesses).
+  void apply_condensed(const double* x, double* y);
+  // Tangents of the pads on massed DOFs at the last right-hand side, as a diagonal (n1).
+  void pad_tangents(Vector& kt) const;
+
+  StructuralSystem* system_;
+  CondensedStiffness* cs_;
+  int n1_, n2_;
+  Vector m_;        // M* diagonal
+  Vector f_const_;  // gravity and loads, DofMap numbering
+  double alpha_, beta_;
+  SparseMatrix c_d_;  // dashpots on the massed block (full)
+  bool has_dashpots_;
+  std::vector<CushionPad> pads_;
+  std::vector<int> pad_eq_;
+  std::vector<int> massless_pads_;                    // pads whose node is massless
+  std::vector<std::pair<double, double>> piece_;      // their force F = A + s delta, per pad
+  BlockCholesky k22p_factor_;                         // K22 + the massless pads' stiffnesses
+  bool pads_stiffen_ = false;                         // some massless pad has stiffness now
+  bool need_v2_;
+  double initial_kinetic_ = 0;
+
+  // Scratch (this object is not thread-safe).
+  Vector f_, rhs2_, q2_, v2_, r1_, kv_, cv_;
+  Eigen::MatrixXd x2_, x3_;
+  Kinematics kinematics_;
+
+  // Newton matrix
+  SparseMatrix newton_pattern_;  // a M + gC + c K, pattern fixed at construction
+  SparseCholesky newton_factor_;
+  bool newton_analyzed_ = false;
+  double gamma_ = 0;
+  Vector newton_rhs_;
+  std::vector<double> pad_delta_;  // compressions at the last right-hand side (Newton tangents)
+  Vector newton_kt_;               // pad tangents in the factored matrix
+
+  // Iterative Newton solves
+  double gershgorin_k_ = 0, gershgorin_c_ = 0;  // max_i sum_j |X_ij| / sqrt(m_i m_j), X = K11, C_d
+  long cg_iterations_ = 0;
+  Vector cg_kt_, cg_rhs_, cg_x_, cg_t2_, cg_kv_;
+};
+
+}  // namespace dropgrid

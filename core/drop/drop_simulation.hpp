@@ -1,0 +1,83 @@
+// simulate(): the drop run. Integrates a DropProblem from impact to t_end, writes history rows
+// at exact multiples of the output interval (dense output inside the step that contains them),
+// restarts the integrator at every pad event, and tracks the peaks of the continuous solution
+// (every step end, its midpoint, every output row and every event instant).
+//
+// A solver failure does not throw: the result says `complete = false`, with the time reached and
+// the reason, and the history stays as far as it got.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/drop/drop_problem.hpp"
+#include "core/ode/time_integrator.hpp"
+#include "elements/grid_member.hpp"
+
+namespace dropgrid {
+
+struct NodePeaks {
+  int node_id = 0;
+  double peak_accel_g = 0, min_accel_g = 0, min_w = 0, max_w = 0;
+};
+
+struct PadSummary {
+  int node_id = 0;
+  double max_crush = 0;
+  std::optional<double> stop_time;
+  bool bottomed = false;
+  double energy = 0;  // work the node did on the pad
+};
+
+struct MemberPeaks {
+  int a_id = 0, b_id = 0;
+  double max_moment = 0, max_torque = 0;
+};
+
+struct EnergySummary {
+  double initial = 0, kinetic = 0, strain = 0, external_work = 0, cushion = 0, damping = 0, balance_error = 0;
+};
+
+struct DropResult {
+  bool complete = true;
+  std::string failure;  // reason when not complete
+  double t_reached = 0;
+  IntegratorStats stats;
+  std::size_t events_count = 0;
+  long restarts = 0;  // integrator restarts, one per root found (simultaneous changes count once)
+  double wall_time_s = 0;
+  std::vector<NodePeaks> nodes;     // output nodes
+  std::vector<PadSummary> pads;     // model order
+  std::vector<MemberPeaks> members;  // model order
+  EnergySummary energy;
+};
+
+/// The whole structure at one history row, for field output (e.g. a ParaView series). The
+/// references are valid during the callback only.
+struct Snapshot {
+  double t = 0;
+  long row = 0;                   // index of the history row, 0 at t = 0
+  const Kinematics& kinematics;   // every active DOF, DofMap numbering
+  const std::vector<MemberEndForces>& members;  // model order
+  const std::vector<double>& pad_force;         // model order
+  const std::vector<double>& pad_crush;
+};
+
+/// Receives the run as it goes (history rows and events), e.g. to stream them to files.
+struct DropObserver {
+  std::function<void(double t, const std::vector<double>& row)> row;  // values in history_columns order
+  std::function<void(const PadEvent&)> event;
+  std::function<void(double t)> step;  // after every integrator step (e.g. a progress bar)
+  std::function<void(const Snapshot&)> snapshot;  // at history rows k with k % snapshot_every == 0
+  long snapshot_every = 1;
+};
+
+/// Column names of a history row after `t`: w_, v_, a_ per output node, then per pad
+/// cushion_force_ and cushion_crush_.
+std::vector<std::string> history_columns(const Model& model);
+
+DropResult simulate(DropProblem& problem, const DropObserver& observer);
+
+}  // namespace dropgrid

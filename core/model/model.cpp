@@ -1,0 +1,38 @@
+#include "core/model/model.hpp"
+
+namespace dropgrid {
+
+int Model::node_index(int id) const {
+  const auto it = index_of_id_.find(id);
+  return it == index_of_id_.end() ? -1 : it->second;
+}
+
+void Model::index_nodes() {
+  index_of_id_.clear();
+  index_of_id_.reserve(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) index_of_id_.emplace(nodes[i].id, static_cast<int>(i));
+}
+
+double standard_gravity(UnitSystem units) { return units == UnitSystem::ips ? 386.088 : 9.80665; }
+
+const char* unit_system_name(UnitSystem units) { return units == UnitSystem::ips ? "ips" : "si"; }
+
+const char* integrator_name(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::bdf: return "bdf";
+    case Integrator::adams: return "adams";
+    case Integrator::erk: return "erk";
+    case Integrator::rk4: return "rk4";
+  }
+  return "?";
+}
+
+const char* cushion_law_name(CushionLaw law) {
+  return law == CushionLaw::report ? "report" : "elastic_plastic";
+}
+
+const char* newton_solver_name(NewtonSolver solver) {
+  return solver == NewtonSolver::automatic ? "auto" : "direct";
+}
+
+}  // namespace dropgrid

@@ -1,0 +1,307 @@
+#include "core/ode/time_integrator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <exception>
+
+#include "core/error.hpp"
+#include "core/ode/sundials/vector_kernels.hpp"
+
+namespace dropgrid {
+
+struct TimeIntegrator::Impl {
+  OdeSystem* system = nullptr;
+  IntegratorOptions options;
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector dky = nullptr;  // dense-output buffer
+  void* mem = nullptr;
+  bool cvode = false;
+  SUNLinearSolver ls = nullptr;
+  ARKodeButcherTable rk4 = nullptr;
+  std::exception_ptr error;
+  std::string message;
+  double t_stop = 0;  // the stop time in force
+  double gamma_setup = 1;
+  bool have_factor = false;
+  long newton_setups = 0, iterative_solves = 0;
+  long steps_before = 0, rhs_before = 0;  // counters of earlier segments (ReInit resets them)
+
+  void counters(long& steps, long& rhs_evals) const {
+    steps = rhs_evals = 0;
+    if (cvode) {
+      CVodeGetNumSteps(mem, &steps);
+      CVodeGetNumRhsEvals(mem, &rhs_evals);
+    } else {
+      ERKStepGetNumSteps(mem, &steps);
+      ERKStepGetNumRhsEvals(mem, &rhs_evals);
+    }
+  }
+
+  // --- callbacks: never let an exception cross into C -------------------------------------
+  template <typename F>
+  int guarded(F&& f) {
+    try {
+      f();
+      return 0;
+    } catch (...) {
+      if (!error) error = std::current_exception();
+      return -1;
+    }
+  }
+  static Impl* of(void* user) { return static_cast<Impl*>(user); }
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+    Impl* s = of(user);
+    return s->guarded([&] { s->system->rhs(t, N_VGetArrayPointer_Serial(y), N_VGetArrayPointer_Serial(ydot)); });
+  }
+  static int roots(realtype t, N_Vector y, realtype* g, void* user) {
+    Impl* s = of(user);
+    return s->guarded([&] { s->system->roots(t, N_VGetArrayPointer_Serial(y), g); });
+  }
+  static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
+    Impl* s = of(user);
+    if (code < 0) s->message = std::string(module) + " " + function + ": " + msg;
+  }
+
+  // --- matrix-embedded linear solver (CVODE's Newton iteration) --------------------------
+  static Impl* of_ls(SUNLinearSolver S) { return static_cast<Impl*>(S->content); }
+  static SUNLinearSolver_Type ls_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
+  static SUNLinearSolver_ID ls_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+  // (Re)factors the Newton matrix for the current gamma.
+  int refactor() {
+    realtype gamma = 0;
+    CVodeGetCurrentGamma(mem, &gamma);
+    bool ok = true;
+    if (guarded([&] { ok = system->newton_setup(gamma); }) != 0) return SUNLS_PACKAGE_FAIL_UNREC;
+    ++newton_setups;
+    have_factor = ok;
+    gamma_setup = gamma;
+    return ok ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;  // not positive definite: CVODE retries smaller
+  }
+  static int ls_setup(SUNLinearSolver S, SUNMatrix) { return of_ls(S)->refactor(); }
+  // CVODE does not call the setup of a matrix-embedded solver (it has no matrix to update), so
+  // the solve refactors itself when gamma has moved by more than CVODE's own threshold for a
+  // new Newton matrix (30%); within it, BDF's solution is corrected for the change of gamma as
+  // SUNDIALS does for matrix-based solvers, 2 / (1 + gamma / gamma_setup).
+  static int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    Impl* s = of_ls(S);
+    realtype gamma = 0;
+    CVodeGetCurrentGamma(s->mem, &gamma);
+    if (s->options.iterative_newton) {
+      bool done = false;
+      if (s->guarded([&] {
+            done = s->system->newton_solve_iterative(gamma, N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x));
+          }) != 0)
+        return SUNLS_PACKAGE_FAIL_UNREC;
+      if (done) {
+        ++s->iterative_solves;
+        return SUNLS_SUCCESS;  // solved at this very gamma: no correction
+      }
+    }
+    if (!s->have_factor || std::abs(gamma / s->gamma_setup - 1.0) > 0.3) {
+      const int flag = s->refactor();
+      if (flag != SUNLS_SUCCESS) return flag;
+    }
+    if (s->guarded([&] { s->system->newton_solve(N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x)); }) != 0)
+      return SUNLS_PACKAGE_FAIL_UNREC;
+    const double ratio = gamma / s->gamma_setup;
+    if (s->options.method == Integrator::bdf && ratio != 1.0) N_VScale(2.0 / (1.0 + ratio), x, x);
+    return SUNLS_SUCCESS;
+  }
+  static int ls_free(SUNLinearSolver S) {
+    S->content = nullptr;
+    SUNLinSolFreeEmpty(S);
+    return 0;
+  }
+
+  void check(int flag, const char* what) {
+    if (error) {
+      std::exception_ptr e = error;
+      error = nullptr;
+      std::rethrow_exception(e);
+    }
+    if (flag < 0) throw SolverError(std::string(what) + " failed" + (message.empty() ? "" : ": " + message));
+  }
+
+  void create(double t0) {
+    const int nroots = system->root_count();
+    std::vector<int> directions(static_cast<std::size_t>(nroots), 1);
+    if (options.method == Integrator::bdf || options.method == Integrator::adams) {
+      cvode = true;
+      mem = CVodeCreate(options.method == Integrator::bdf ? CV_BDF : CV_ADAMS, ctx);
+      if (!mem) throw SolverError("CVodeCreate failed");
+      check(CVodeInit(mem, rhs, t0, y), "CVodeInit");
+      CVodeSetUserData(mem, this);
+      CVodeSetErrHandlerFn(mem, on_error, this);
+      check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
+      CVodeSetMaxNumSteps(mem, 100000000L);
+      CVodeSetStopTime(mem, options.t_stop);
+      if (nroots > 0) {
+        check(CVodeRootInit(mem, nroots, roots), "CVodeRootInit");
+        CVodeSetRootDirection(mem, directions.data());
+        CVodeSetNoInactiveRootWarn(mem);
+      }
+      ls = SUNLinSolNewEmpty(ctx);
+      ls->content = this;
+      ls->ops->gettype = ls_type;
+      ls->ops->getid = ls_id;
+      ls->ops->setup = ls_setup;
+      ls->ops->solve = ls_solve;
+      ls->ops->free = ls_free;
+      check(CVodeSetLinearSolver(mem, ls, nullptr), "CVodeSetLinearSolver");
+    } else {
+      mem = ERKStepCreate(rhs, t0, y, ctx);
+      if (!mem) throw SolverError("ERKStepCreate failed");
+      ERKStepSetUserData(mem, this);
+      ERKStepSetErrHandlerFn(mem, on_error, this);
+      ERKStepSetMaxNumSteps(mem, 100000000L);
+      ERKStepSetStopTime(mem, options.t_stop);
+      if (options.method == Integrator::rk4) {
+        // Classical fourth-order Runge-Kutta (the report's method), no embedding.
+        realtype c[4] = {0, 0.5, 0.5, 1};
+        realtype A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0};
+        realtype b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+        rk4 = ARKodeButcherTable_Create(4, 4, 0, c, A, b, nullptr);
+        check(ERKStepSetTable(mem, rk4), "ERKStepSetTable");
+        check(ERKStepSetFixedStep(mem, *options.h), "ERKStepSetFixedStep");
+      } else {
+        check(ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+        check(ERKStepSStolerances(mem, options.rtol, options.atol), "ERKStepSStolerances");
+      }
+      // Cubic Hermite dense output (y and y' at both ends of the step). ARKODE's default degree
+      // 5 costs two extra right-hand sides in every step where dense output or root-finding
+      // looks inside (measured on M37: 10.6 instead of 6.3 per step); the cubic's error,
+      // about (h omega)^4 / 384 of the fastest mode's amplitude, is below that of sampling
+      // peaks at three points per step.
+      check(ERKStepSetInterpolantDegree(mem, 3), "ERKStepSetInterpolantDegree");
+      if (nroots > 0) {
+        check(ERKStepRootInit(mem, nroots, roots), "ERKStepRootInit");
+        ERKStepSetRootDirection(mem, directions.data());
+        ERKStepSetNoInactiveRootWarn(mem);
+      }
+    }
+  }
+
+  ~Impl() {
+    if (mem) {
+      if (cvode)
+        CVodeFree(&mem);
+      else
+        ERKStepFree(&mem);
+    }
+    if (ls) SUNLinSolFree(ls);
+    if (rk4) ARKodeButcherTable_Free(rk4);
+    if (y) N_VDestroy(y);
+    if (dky) N_VDestroy(dky);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0, const Vector& y0)
+    : impl_(std::make_unique<Impl>()) {
+  if (options.method == Integrator::rk4 && !options.h) throw std::invalid_argument("rk4 needs a step h");
+  impl_->system = &system;
+  impl_->options = options;
+  impl_->t_stop = options.t_stop;
+  if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw SolverError("SUNContext_Create failed");
+  impl_->y = N_VNew_Serial(system.size(), impl_->ctx);
+  impl_->dky = N_VNew_Serial(system.size(), impl_->ctx);
+  install_vector_kernels(impl_->y);  // SUNDIALS's clones of y inherit them
+  install_vector_kernels(impl_->dky);
+  std::memcpy(N_VGetArrayPointer_Serial(impl_->y), y0.data(), sizeof(double) * static_cast<std::size_t>(system.size()));
+  impl_->create(t0);
+}
+
+TimeIntegrator::~TimeIntegrator() = default;
+
+void TimeIntegrator::reinit(double t, const Vector& y) {
+  long steps = 0, rhs_evals = 0;
+  impl_->counters(steps, rhs_evals);
+  impl_->steps_before += steps;
+  impl_->rhs_before += rhs_evals;
+  std::memcpy(N_VGetArrayPointer_Serial(impl_->y), y.data(), sizeof(double) * static_cast<std::size_t>(y.size()));
+  // Re-initialisation may clear the stop time: set it again.
+  if (impl_->cvode) {
+    // BDF and Adams restart at order 1 from CVODE's own first-step estimate: giving it the last
+    // step instead changed nothing measurable (3,872 against 3,824 steps on the 32 x 32 grid's
+    // 40-ms drop with 60 restarts).
+    impl_->check(CVodeReInit(impl_->mem, t, impl_->y), "CVodeReInit");
+    CVodeSetStopTime(impl_->mem, impl_->t_stop);
+  } else {
+    realtype h_last = 0;
+    ERKStepGetLastStep(impl_->mem, &h_last);
+    impl_->check(ERKStepReInit(impl_->mem, Impl::rhs, t, impl_->y), "ERKStepReInit");
+    ERKStepSetStopTime(impl_->mem, impl_->t_stop);
+    // A one-step method needs no start-up: go on with the step size it had (its controller
+    // shrinks it if the event asks for that) instead of ARKODE's first-step estimate, which
+    // costs about 5 steps per restart (2,132 against 1,812 steps on the run above).
+    if (impl_->options.method == Integrator::erk && h_last > 0) ERKStepSetInitStep(impl_->mem, h_last);
+  }
+  if (!impl_->cvode && impl_->options.method == Integrator::rk4) ERKStepSetFixedStep(impl_->mem, *impl_->options.h);
+}
+
+StepResult TimeIntegrator::step(double& t, Vector& y) {
+  if (impl_->options.max_steps > 0 && stats().steps >= impl_->options.max_steps)
+    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(impl_->options.max_steps) + " steps");
+  realtype tr = 0;
+  const int flag = impl_->cvode ? CVode(impl_->mem, impl_->options.t_stop, impl_->y, &tr, CV_ONE_STEP)
+                                : ERKStepEvolve(impl_->mem, impl_->options.t_stop, impl_->y, &tr, ARK_ONE_STEP);
+  impl_->check(flag, impl_->cvode ? "CVODE step" : "ARKODE step");
+  t = tr;
+  std::memcpy(y.data(), N_VGetArrayPointer_Serial(impl_->y), sizeof(double) * static_cast<std::size_t>(y.size()));
+  if (flag == CV_ROOT_RETURN) return StepResult::root;  // ARK_ROOT_RETURN has the same value
+  if (flag == CV_TSTOP_RETURN) return StepResult::stop;
+  return StepResult::step;
+}
+
+void TimeIntegrator::dense(double t, int k, Vector& out) {
+  N_Vector v = impl_->dky;
+  const int flag = impl_->cvode ? CVodeGetDky(impl_->mem, t, k, v) : ERKStepGetDky(impl_->mem, t, k, v);
+  impl_->check(flag, "dense output");
+  std::memcpy(out.data(), N_VGetArrayPointer_Serial(v), sizeof(double) * static_cast<std::size_t>(out.size()));
+}
+
+std::vector<int> TimeIntegrator::roots_found() {
+  std::vector<int> r(static_cast<std::size_t>(impl_->system->root_count()), 0);
+  if (r.empty()) return r;
+  if (impl_->cvode)
+    CVodeGetRootInfo(impl_->mem, r.data());
+  else
+    ERKStepGetRootInfo(impl_->mem, r.data());
+  return r;
+}
+
+void TimeIntegrator::set_stop_time(double t) {
+  impl_->t_stop = std::min(t, impl_->options.t_stop);
+  const int flag = impl_->cvode ? CVodeSetStopTime(impl_->mem, impl_->t_stop) : ERKStepSetStopTime(impl_->mem, impl_->t_stop);
+  impl_->check(flag, "setting the stop time");
+}
+
+double TimeIntegrator::internal_time() const {
+  realtype t = 0;
+  if (impl_->cvode)
+    CVodeGetCurrentTime(impl_->mem, &t);
+  else
+    ERKStepGetCurrentTime(impl_->mem, &t);
+  return t;
+}
+
+IntegratorStats TimeIntegrator::stats() const {
+  IntegratorStats s;
+  impl_->counters(s.steps, s.rhs_evals);
+  s.steps += impl_->steps_before;
+  s.rhs_evals += impl_->rhs_before;
+  s.newton_setups = impl_->newton_setups;
+  s.iterative_solves = impl_->iterative_solves;
+  return s;
+}
+
+}  // namespace dropgrid

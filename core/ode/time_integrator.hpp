@@ -1,0 +1,75 @@
+// TimeIntegrator: the one adapter between dropgrid and SUNDIALS 6.4 (CVODE, ARKODE). It
+// integrates an OdeSystem step by step with root-finding (every root function rising through
+// zero), dense output inside the last step, and re-initialisation after events.
+//
+//   bdf    CVODE BDF, Newton iteration; its linear solver is a matrix-embedded SUNLinearSolver
+//          that calls OdeSystem::newton_setup / newton_solve (CHOLMOD in DropProblem), after
+//          offering each system to OdeSystem::newton_solve_iterative.
+//   adams  CVODE Adams-Moulton with the same Newton solver.
+//   erk    ARKODE ERKStep, adaptive, Dormand-Prince 5(4), cubic Hermite dense output.
+//   rk4    ARKODE ERKStep with the classical Runge-Kutta table and a fixed step h.
+//
+// The state vector carries dropgrid's vector kernels (core/ode/sundials/vector_kernels.hpp): the
+// Debian build of SUNDIALS's own serial kernels is unoptimised.
+//
+// Exceptions thrown by the OdeSystem never cross into C: the callbacks store them, return
+// SUNDIALS's failure code, and step() rethrows them.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/model.hpp"
+#include "core/ode/ode_system.hpp"
+#include "core/linalg/sparse_types.hpp"
+
+namespace dropgrid {
+
+struct IntegratorOptions {
+  Integrator method = Integrator::bdf;
+  double rtol = 1e-8, atol = 1e-10;
+  std::optional<double> h;  // fixed step (rk4)
+  double t_stop = 0;        // never step past this time
+  long max_steps = 0;       // steps allowed in all, over every restart (0 = no limit)
+  bool iterative_newton = true;  // ask OdeSystem::newton_solve_iterative first (bdf, adams)
+};
+
+struct IntegratorStats {
+  long steps = 0, rhs_evals = 0, newton_setups = 0;
+  long iterative_solves = 0;  // Newton systems the OdeSystem solved without the matrix
+  long linear_iterations = 0;  // their iterations in all (filled in by the problem's owner)
+};
+
+enum class StepResult { step, root, stop };
+
+class TimeIntegrator {
+ public:
+  TimeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0, const Vector& y0);
+  ~TimeIntegrator();
+  TimeIntegrator(const TimeIntegrator&) = delete;
+  TimeIntegrator& operator=(const TimeIntegrator&) = delete;
+
+  /// Restarts at (t, y) after a change of the right-hand side (an event).
+  void reinit(double t, const Vector& y);
+  /// Takes one internal step; t and y become its end, or the root, or t_stop. Throws SolverError
+  /// with SUNDIALS's reason when the step fails.
+  StepResult step(double& t, Vector& y);
+  /// k-th derivative (k = 0, 1) of the interpolant at t inside the last step.
+  void dense(double t, int k, Vector& out);
+  /// Which root functions crossed at the last root (+1 rising, -1 falling, 0 none).
+  std::vector<int> roots_found();
+  /// Never step past t (until the next call; at most options.t_stop). t must not be behind
+  /// internal_time().
+  void set_stop_time(double t);
+  /// The end of the last internal step (after a root it is ahead of the root).
+  double internal_time() const;
+  IntegratorStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dropgrid
