@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "app/huge_pages.hpp"
 #include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace dropgrid;
@@ -174,11 +175,14 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
     return 1;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+    return 1;
   } catch (const SolverError& e) {
     std::fprintf(stderr, "dropgrid: solver error: %s\n", e.what());
     return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+  } catch (const std::exception& e) {  // a UsageError or std::bad_alloc: dropgrid's fault or the machine's
+    std::fprintf(stderr, "dropgrid: internal error: %s\n", e.what());
     return 1;
   }
   return 0;

@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace dropgrid {
 
@@ -18,13 +18,13 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   const fs::path temp = target.parent_path() / temp_name;
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write (cannot create " + temp.string() + ")");
+    if (!out) throw OutputError(path + ": cannot write (cannot create " + temp.string() + ")");
     out << contents;
     out.flush();
     if (!out) {
       std::error_code ignored;
       fs::remove(temp, ignored);
-      throw InputError(path + ": cannot write (disk full or no permission?)");
+      throw OutputError(path + ": cannot write (disk full or no permission?)");
     }
   }
   std::error_code ec;
@@ -32,7 +32,7 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   if (ec) {
     std::error_code ignored;
     fs::remove(temp, ignored);
-    throw InputError(path + ": cannot write: " + ec.message());
+    throw OutputError(path + ": cannot write: " + ec.message());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace dropgrid {
 namespace fs = std::filesystem;
@@ -88,7 +89,7 @@ void render_chart(const Chart& chart, const std::string& output) {
   fs::rename(partial, output, ec);
   if (ec) {
     fs::remove(partial, ec);
-    throw InputError(output + ": cannot write the picture: " + ec.message());
+    throw OutputError(output + ": cannot write the picture: " + ec.message());
   }
 }
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace dropgrid {
 
@@ -41,7 +41,7 @@ std::string modes_json(const StructuralSystem& system, const ModalResult& modes)
 void write_modes_json(const std::string& dir, const StructuralSystem& system, const ModalResult& modes) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(dir + ": cannot create the output folder: " + ec.message());
   write_file_atomically((std::filesystem::path(dir) / "modes.json").string(), modes_json(system, modes));
 }
 

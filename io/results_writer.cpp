@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace dropgrid {
 
@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 void make_output_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(dir + ": cannot create the output folder: " + ec.message());
 }
 
 HistoryWriter::HistoryWriter(const std::string& dir, const std::vector<std::string>& columns) {
@@ -23,7 +23,7 @@ HistoryWriter::HistoryWriter(const std::string& dir, const std::vector<std::stri
   temp_ = (fs::path(dir) / ".history.csv.partial").string();
   temp_.append(std::to_string(::getpid()));
   file_ = std::fopen(temp_.c_str(), "w");
-  if (!file_) throw InputError(final_ + ": cannot write");
+  if (!file_) throw OutputError(final_ + ": cannot write");
   std::fputs("t", file_);
   for (const std::string& c : columns) {
     std::fputc(',', file_);
@@ -51,11 +51,11 @@ void HistoryWriter::finish() {
   file_ = nullptr;
   if (!ok) {
     std::remove(temp_.c_str());
-    throw InputError(final_ + ": cannot write (disk full?)");
+    throw OutputError(final_ + ": cannot write (disk full?)");
   }
   std::error_code ec;
   fs::rename(temp_, final_, ec);
-  if (ec) throw InputError(final_ + ": cannot write: " + ec.message());
+  if (ec) throw OutputError(final_ + ": cannot write: " + ec.message());
 }
 
 void write_events_csv(const std::string& dir, const std::vector<PadEvent>& events) {

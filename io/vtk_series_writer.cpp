@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace dropgrid {
 namespace fs = std::filesystem;
@@ -71,7 +71,7 @@ VtkSeriesWriter::VtkSeriesWriter(const std::string& dir, const StructuralSystem&
     : dir_((fs::path(dir) / "vtk").string()), system_(system) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec) throw InputError(dir_ + ": cannot create the folder for the ParaView series: " + ec.message());
+  if (ec) throw OutputError(dir_ + ": cannot create the folder for the ParaView series: " + ec.message());
   // A series of an earlier run in the same folder would mix with this one: its files go.
   for (const fs::directory_entry& e : fs::directory_iterator(dir_, ec)) {
     const std::string name = e.path().filename().string(), ext = e.path().extension().string();

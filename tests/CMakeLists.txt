@@ -18,6 +18,7 @@ dropgrid_add_test(test_block_cholesky test_block_cholesky.cpp)
 dropgrid_add_test(test_supernodal_solve test_supernodal_solve.cpp)
 dropgrid_add_test(test_modes test_modes.cpp)
 dropgrid_add_test(test_vector_kernels test_vector_kernels.cpp)
+dropgrid_add_test(test_time_integrator test_time_integrator.cpp)
 target_link_libraries(test_vector_kernels PRIVATE dropgrid_sundials)  # tests an internal header
 
 dropgrid_add_test(test_model_reader test_model_reader.cpp)

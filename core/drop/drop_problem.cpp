@@ -162,10 +162,15 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
   }
   if (has_dashpots_) multiply_transposed(c_d_, v, cv_.data(), 1.0, 1.0);
 
+  double check_sum = 0;  // NaN or infinite if any acceleration is
   for (int i = 0; i < n1_; ++i) {
     ydot[i] = v[i];
     ydot[n1_ + i] = (r1_(i) - cv_(i)) / m_(i);
+    check_sum += ydot[n1_ + i];
   }
+  // A trial state of the integrator that overflows is its problem, not the model's: CVODE
+  // retries the step smaller (core/error.hpp, RecoverableError).
+  if (!std::isfinite(check_sum)) throw RecoverableError("the accelerations are not finite at this trial state");
   // Powers: of gravity and loads, of the nodes on the pads, of damping.
   const Eigen::Map<const Vector> vm(v, n1_);
   double p_ext = f_const_.head(n1_).dot(vm);

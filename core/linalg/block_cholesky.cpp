@@ -113,17 +113,21 @@ void BlockCholesky::solve(const double* b, double* x, int ncols) {
   }
   const auto n = static_cast<std::ptrdiff_t>(n_);
   const int count = static_cast<int>(parts_.size());
+  ExceptionCarrier errors;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int q = 0; q < count; ++q) {
-    Part& p = parts_[static_cast<std::size_t>(q)];
-    const auto m = static_cast<std::ptrdiff_t>(p.rows.size());
-    p.buffer.resize(static_cast<std::size_t>(m * ncols));
-    for (int c = 0; c < ncols; ++c)
-      for (std::ptrdiff_t i = 0; i < m; ++i) p.buffer[static_cast<std::size_t>(c * m + i)] = b[c * n + p.rows[static_cast<std::size_t>(i)]];
-    p.factor.solve(p.buffer.data(), p.buffer.data(), ncols);
-    for (int c = 0; c < ncols; ++c)
-      for (std::ptrdiff_t i = 0; i < m; ++i) x[c * n + p.rows[static_cast<std::size_t>(i)]] = p.buffer[static_cast<std::size_t>(c * m + i)];
+    errors.run([&] {
+      Part& p = parts_[static_cast<std::size_t>(q)];
+      const auto m = static_cast<std::ptrdiff_t>(p.rows.size());
+      p.buffer.resize(static_cast<std::size_t>(m * ncols));
+      for (int c = 0; c < ncols; ++c)
+        for (std::ptrdiff_t i = 0; i < m; ++i) p.buffer[static_cast<std::size_t>(c * m + i)] = b[c * n + p.rows[static_cast<std::size_t>(i)]];
+      p.factor.solve(p.buffer.data(), p.buffer.data(), ncols);
+      for (int c = 0; c < ncols; ++c)
+        for (std::ptrdiff_t i = 0; i < m; ++i) x[c * n + p.rows[static_cast<std::size_t>(i)]] = p.buffer[static_cast<std::size_t>(c * m + i)];
+    });
   }
+  errors.rethrow();
 }
 
 Vector BlockCholesky::solve(const Vector& b) {

@@ -20,7 +20,7 @@ Ordering parse_ordering(const std::string& name) {
   if (name == "amd") return Ordering::amd;
   if (name == "metis") return Ordering::metis;
   if (name == "nesdis") return Ordering::nesdis;
-  throw std::invalid_argument("unknown ordering '" + name + "' (expected auto, amd, metis or nesdis)");
+  throw UsageError("unknown ordering '" + name + "' (expected auto, amd, metis or nesdis)");
 }
 
 const char* ordering_name(Ordering ordering) {
@@ -86,8 +86,8 @@ namespace {
 
 // A non-owning CHOLMOD view of an Eigen lower-triangular sparse matrix.
 cholmod_sparse view_lower(const SparseMatrix& a) {
-  if (!a.isCompressed()) throw std::invalid_argument("SparseCholesky: matrix must be compressed");
-  if (a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: matrix must be square");
+  if (!a.isCompressed()) throw UsageError("SparseCholesky: matrix must be compressed");
+  if (a.rows() != a.cols()) throw UsageError("SparseCholesky: matrix must be square");
   cholmod_sparse s{};
   s.nrow = static_cast<size_t>(a.rows());
   s.ncol = static_cast<size_t>(a.cols());
@@ -129,7 +129,7 @@ void SparseCholesky::analyze(const SparseMatrix& lower) {
 
 FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
   if (!analyzed()) analyze(lower);
-  if (lower.rows() != n_) throw std::invalid_argument("SparseCholesky: matrix size differs from the analysed one");
+  if (lower.rows() != n_) throw UsageError("SparseCholesky: matrix size differs from the analysed one");
   if (dense_) {
     // Column-by-column Cholesky of the small matrix; the first non-positive pivot is reported
     // like CHOLMOD's failed column.
@@ -177,7 +177,7 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
 }
 
 void SparseCholesky::solve(const double* b, double* x, int ncols) {
-  if (!factorized_) throw std::logic_error("SparseCholesky::solve before a successful factorize");
+  if (!factorized_) throw UsageError("SparseCholesky::solve before a successful factorize");
   if (n_ == 0) return;
   if (dense_) {
     // x = A⁻¹ b with the inverse formed at factorization: for a matrix this small a product

@@ -37,7 +37,7 @@ enum class Ordering {
   nesdis,     // CHOLMOD's nested dissection (METIS + constrained minimum degree)
 };
 
-/// Parses "auto", "amd", "metis", "nesdis"; throws std::invalid_argument otherwise.
+/// Parses "auto", "amd", "metis", "nesdis"; throws UsageError otherwise.
 Ordering parse_ordering(const std::string& name);
 const char* ordering_name(Ordering ordering);
 

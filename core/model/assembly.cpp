@@ -36,11 +36,15 @@ EquationTable equation_table(const ElementList& all, const DofMap& dofs, Contrib
     if (e->contributes(kind)) t.elements.push_back(e.get());
   t.eq.assign(t.elements.size() * kMaxDofs, -1);
   const auto n = static_cast<std::ptrdiff_t>(t.elements.size());
+  ExceptionCarrier errors;
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
   for (std::ptrdiff_t e = 0; e < n; ++e) {
-    const Element& el = *t.elements[static_cast<std::size_t>(e)];
-    dofs.gather(el, std::span<int>(t.eq.data() + e * kMaxDofs, static_cast<std::size_t>(el.size())));
+    errors.run([&] {
+      const Element& el = *t.elements[static_cast<std::size_t>(e)];
+      dofs.gather(el, std::span<int>(t.eq.data() + e * kMaxDofs, static_cast<std::size_t>(el.size())));
+    });
   }
+  errors.rethrow();
   return t;
 }
 
@@ -82,15 +86,19 @@ void column_rows(const EquationTable& t, const Incidence& inc, int j, std::vecto
 // Lower-triangular pattern from element connectivity (values zero).
 SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
   std::vector<int> counts(static_cast<std::size_t>(n) + 1, 0);
+  ExceptionCarrier errors;
 #pragma omp parallel if (n > kParallelThreshold)
   {
     std::vector<int> rows;
 #pragma omp for schedule(static)
     for (int j = 0; j < n; ++j) {
-      column_rows(t, inc, j, rows);
-      counts[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size());
+      errors.run([&] {
+        column_rows(t, inc, j, rows);
+        counts[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size());
+      });
     }
   }
+  errors.rethrow();
   for (int j = 0; j < n; ++j) counts[static_cast<std::size_t>(j) + 1] += counts[static_cast<std::size_t>(j)];
   SparseMatrix a(n, n);
   a.resizeNonZeros(counts.back());
@@ -102,10 +110,13 @@ SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
     std::vector<int> rows;
 #pragma omp for schedule(static)
     for (int j = 0; j < n; ++j) {
-      column_rows(t, inc, j, rows);
-      std::copy(rows.begin(), rows.end(), inner + counts[static_cast<std::size_t>(j)]);
+      errors.run([&] {
+        column_rows(t, inc, j, rows);
+        std::copy(rows.begin(), rows.end(), inner + counts[static_cast<std::size_t>(j)]);
+      });
     }
   }
+  errors.rethrow();
   std::fill(values, values + counts.back(), 0.0);
   return a;
 }

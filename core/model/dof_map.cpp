@@ -40,14 +40,20 @@ DofMap DofMap::build(const ElementList& elements, int n_nodes) {
   const std::size_t slots = static_cast<std::size_t>(n_nodes) * kDofsPerNode;
   std::vector<unsigned char> flags(slots, 0);
   const auto n_elements = static_cast<std::ptrdiff_t>(elements.size());
+  ExceptionCarrier errors;
 #pragma omp parallel if (n_elements > kParallelThreshold)
   {
-    std::vector<unsigned char> local(slots, 0);
+    std::vector<unsigned char> local;
+    errors.run([&] { local.assign(slots, 0); });
+    const bool ready = local.size() == slots;  // every thread still meets the loop
 #pragma omp for schedule(static) nowait
-    for (std::ptrdiff_t e = 0; e < n_elements; ++e) mark(*elements[static_cast<std::size_t>(e)], local);
+    for (std::ptrdiff_t e = 0; e < n_elements; ++e)
+      if (ready) errors.run([&] { mark(*elements[static_cast<std::size_t>(e)], local); });
 #pragma omp critical(dropgrid_dof_flags)
-    for (std::size_t i = 0; i < slots; ++i) flags[i] |= local[i];
+    if (ready)
+      for (std::size_t i = 0; i < slots; ++i) flags[i] |= local[i];
   }
+  errors.rethrow();
 
   DofMap map;
   map.index_.assign(slots, -1);

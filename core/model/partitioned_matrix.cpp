@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "core/model/assembly.hpp"
+#include "core/error.hpp"
 
 namespace dropgrid {
 
 PartitionedMatrix PartitionedMatrix::split(const SparseMatrix& lower, int n1) {
   const auto n = static_cast<int>(lower.rows());
-  if (n1 < 0 || n1 > n) throw std::invalid_argument("PartitionedMatrix::split: bad block size");
+  if (n1 < 0 || n1 > n) throw UsageError("PartitionedMatrix::split: bad block size");
   const int n2 = n - n1;
   PartitionedMatrix p;
   // In a lower triangle, columns >= n1 hold only rows >= n1: K22 is exactly those columns.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 
@@ -27,44 +28,76 @@ struct TimeIntegrator::Impl {
   bool cvode = false;
   SUNLinearSolver ls = nullptr;
   ARKodeButcherTable rk4 = nullptr;
-  std::exception_ptr error;
-  std::string message;
+  std::exception_ptr error;      // a fatal exception of a callback, rethrown after SUNDIALS returns
+  std::string message;           // SUNDIALS's own message of its last error
+  std::string last_recoverable;  // the last recoverable failure of a callback (for the message)
+  long recoverable_failures = 0;
   double t_stop = 0;  // the stop time in force
   double gamma_setup = 1;
   bool have_factor = false;
   long newton_setups = 0, iterative_solves = 0;
   long steps_before = 0, rhs_before = 0;  // counters of earlier segments (ReInit resets them)
 
-  void counters(long& steps, long& rhs_evals) const {
+  // --- return flags ------------------------------------------------------------------------
+  // The name SUNDIALS gives a return flag ("CV_TOO_MUCH_WORK"); its string is malloc'ed.
+  std::string flag_name(int flag) const {
+    char* name = cvode ? CVodeGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
+    std::string s = name ? name : "flag " + std::to_string(flag);
+    std::free(name);
+    return s;
+  }
+  // Every SUNDIALS call goes through here: a callback's fatal exception first (it caused the
+  // failure), then any negative flag as a SolverError naming the call and the flag.
+  void check(int flag, const char* what) {
+    if (error) {
+      std::exception_ptr e = error;
+      error = nullptr;
+      std::rethrow_exception(e);
+    }
+    if (flag >= 0) return;
+    std::string m = std::string(what) + " failed (" + flag_name(flag) + ")";
+    if (!message.empty()) m += ": " + message;
+    if (!last_recoverable.empty()) m += "; last recoverable failure: " + last_recoverable;
+    throw SolverError(m);
+  }
+
+  void counters(long& steps, long& rhs_evals) {
     steps = rhs_evals = 0;
     if (cvode) {
-      CVodeGetNumSteps(mem, &steps);
-      CVodeGetNumRhsEvals(mem, &rhs_evals);
+      check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps");
+      check(CVodeGetNumRhsEvals(mem, &rhs_evals), "CVodeGetNumRhsEvals");
     } else {
-      ERKStepGetNumSteps(mem, &steps);
-      ERKStepGetNumRhsEvals(mem, &rhs_evals);
+      check(ERKStepGetNumSteps(mem, &steps), "ERKStepGetNumSteps");
+      check(ERKStepGetNumRhsEvals(mem, &rhs_evals), "ERKStepGetNumRhsEvals");
     }
   }
 
   // --- callbacks: never let an exception cross into C -------------------------------------
+  // A RecoverableError returns `recoverable` (> 0: SUNDIALS may retry with a smaller step);
+  // anything else is stored, returns `fatal` (< 0) and is rethrown by check().
   template <typename F>
-  int guarded(F&& f) {
+  int guarded(F&& f, int recoverable, int fatal) {
     try {
       f();
       return 0;
+    } catch (const RecoverableError& e) {
+      ++recoverable_failures;
+      last_recoverable = e.what();
+      return recoverable;
     } catch (...) {
       if (!error) error = std::current_exception();
-      return -1;
+      return fatal;
     }
   }
   static Impl* of(void* user) { return static_cast<Impl*>(user); }
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     Impl* s = of(user);
-    return s->guarded([&] { s->system->rhs(t, N_VGetArrayPointer_Serial(y), N_VGetArrayPointer_Serial(ydot)); });
+    return s->guarded([&] { s->system->rhs(t, N_VGetArrayPointer_Serial(y), N_VGetArrayPointer_Serial(ydot)); }, 1, -1);
   }
+  // A root function has no recoverable failure in SUNDIALS.
   static int roots(realtype t, N_Vector y, realtype* g, void* user) {
     Impl* s = of(user);
-    return s->guarded([&] { s->system->roots(t, N_VGetArrayPointer_Serial(y), g); });
+    return s->guarded([&] { s->system->roots(t, N_VGetArrayPointer_Serial(y), g); }, -1, -1);
   }
   static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
     Impl* s = of(user);
@@ -78,9 +111,10 @@ struct TimeIntegrator::Impl {
   // (Re)factors the Newton matrix for the current gamma.
   int refactor() {
     realtype gamma = 0;
-    CVodeGetCurrentGamma(mem, &gamma);
+    if (CVodeGetCurrentGamma(mem, &gamma) != CV_SUCCESS) return SUNLS_PACKAGE_FAIL_UNREC;
     bool ok = true;
-    if (guarded([&] { ok = system->newton_setup(gamma); }) != 0) return SUNLS_PACKAGE_FAIL_UNREC;
+    if (const int r = guarded([&] { ok = system->newton_setup(gamma); }, SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC); r != 0)
+      return r;
     ++newton_setups;
     have_factor = ok;
     gamma_setup = gamma;
@@ -94,13 +128,13 @@ struct TimeIntegrator::Impl {
   static int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
     Impl* s = of_ls(S);
     realtype gamma = 0;
-    CVodeGetCurrentGamma(s->mem, &gamma);
+    if (CVodeGetCurrentGamma(s->mem, &gamma) != CV_SUCCESS) return SUNLS_PACKAGE_FAIL_UNREC;
     if (s->options.iterative_newton) {
       bool done = false;
-      if (s->guarded([&] {
+      if (const int r = s->guarded([&] {
             done = s->system->newton_solve_iterative(gamma, N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x));
-          }) != 0)
-        return SUNLS_PACKAGE_FAIL_UNREC;
+          }, SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC); r != 0)
+        return r;
       if (done) {
         ++s->iterative_solves;
         return SUNLS_SUCCESS;  // solved at this very gamma: no correction
@@ -110,8 +144,10 @@ struct TimeIntegrator::Impl {
       const int flag = s->refactor();
       if (flag != SUNLS_SUCCESS) return flag;
     }
-    if (s->guarded([&] { s->system->newton_solve(N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x)); }) != 0)
-      return SUNLS_PACKAGE_FAIL_UNREC;
+    if (const int r = s->guarded([&] { s->system->newton_solve(N_VGetArrayPointer_Serial(b), N_VGetArrayPointer_Serial(x)); },
+                                 SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC);
+        r != 0)
+      return r;
     const double ratio = gamma / s->gamma_setup;
     if (s->options.method == Integrator::bdf && ratio != 1.0) N_VScale(2.0 / (1.0 + ratio), x, x);
     return SUNLS_SUCCESS;
@@ -122,15 +158,6 @@ struct TimeIntegrator::Impl {
     return 0;
   }
 
-  void check(int flag, const char* what) {
-    if (error) {
-      std::exception_ptr e = error;
-      error = nullptr;
-      std::rethrow_exception(e);
-    }
-    if (flag < 0) throw SolverError(std::string(what) + " failed" + (message.empty() ? "" : ": " + message));
-  }
-
   void create(double t0) {
     const int nroots = system->root_count();
     std::vector<int> directions(static_cast<std::size_t>(nroots), 1);
@@ -139,17 +166,18 @@ struct TimeIntegrator::Impl {
       mem = CVodeCreate(options.method == Integrator::bdf ? CV_BDF : CV_ADAMS, ctx);
       if (!mem) throw SolverError("CVodeCreate failed");
       check(CVodeInit(mem, rhs, t0, y), "CVodeInit");
-      CVodeSetUserData(mem, this);
-      CVodeSetErrHandlerFn(mem, on_error, this);
+      check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+      check(CVodeSetErrHandlerFn(mem, on_error, this), "CVodeSetErrHandlerFn");
       check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
-      CVodeSetMaxNumSteps(mem, 100000000L);
-      CVodeSetStopTime(mem, options.t_stop);
+      check(CVodeSetMaxNumSteps(mem, 100000000L), "CVodeSetMaxNumSteps");
+      check(CVodeSetStopTime(mem, options.t_stop), "CVodeSetStopTime");
       if (nroots > 0) {
         check(CVodeRootInit(mem, nroots, roots), "CVodeRootInit");
-        CVodeSetRootDirection(mem, directions.data());
-        CVodeSetNoInactiveRootWarn(mem);
+        check(CVodeSetRootDirection(mem, directions.data()), "CVodeSetRootDirection");
+        check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
       }
       ls = SUNLinSolNewEmpty(ctx);
+      if (!ls) throw SolverError("SUNLinSolNewEmpty failed (out of memory)");
       ls->content = this;
       ls->ops->gettype = ls_type;
       ls->ops->getid = ls_id;
@@ -160,16 +188,17 @@ struct TimeIntegrator::Impl {
     } else {
       mem = ERKStepCreate(rhs, t0, y, ctx);
       if (!mem) throw SolverError("ERKStepCreate failed");
-      ERKStepSetUserData(mem, this);
-      ERKStepSetErrHandlerFn(mem, on_error, this);
-      ERKStepSetMaxNumSteps(mem, 100000000L);
-      ERKStepSetStopTime(mem, options.t_stop);
+      check(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
+      check(ERKStepSetErrHandlerFn(mem, on_error, this), "ERKStepSetErrHandlerFn");
+      check(ERKStepSetMaxNumSteps(mem, 100000000L), "ERKStepSetMaxNumSteps");
+      check(ERKStepSetStopTime(mem, options.t_stop), "ERKStepSetStopTime");
       if (options.method == Integrator::rk4) {
         // Classical fourth-order Runge-Kutta (the report's method), no embedding.
         realtype c[4] = {0, 0.5, 0.5, 1};
         realtype A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0};
         realtype b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
         rk4 = ARKodeButcherTable_Create(4, 4, 0, c, A, b, nullptr);
+        if (!rk4) throw SolverError("ARKodeButcherTable_Create failed (out of memory)");
         check(ERKStepSetTable(mem, rk4), "ERKStepSetTable");
         check(ERKStepSetFixedStep(mem, *options.h), "ERKStepSetFixedStep");
       } else {
@@ -184,8 +213,8 @@ struct TimeIntegrator::Impl {
       check(ERKStepSetInterpolantDegree(mem, 3), "ERKStepSetInterpolantDegree");
       if (nroots > 0) {
         check(ERKStepRootInit(mem, nroots, roots), "ERKStepRootInit");
-        ERKStepSetRootDirection(mem, directions.data());
-        ERKStepSetNoInactiveRootWarn(mem);
+        check(ERKStepSetRootDirection(mem, directions.data()), "ERKStepSetRootDirection");
+        check(ERKStepSetNoInactiveRootWarn(mem), "ERKStepSetNoInactiveRootWarn");
       }
     }
   }
@@ -207,13 +236,14 @@ struct TimeIntegrator::Impl {
 
 TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0, const Vector& y0)
     : impl_(std::make_unique<Impl>()) {
-  if (options.method == Integrator::rk4 && !options.h) throw std::invalid_argument("rk4 needs a step h");
+  if (options.method == Integrator::rk4 && !options.h) throw UsageError("TimeIntegrator: rk4 needs a step h");
   impl_->system = &system;
   impl_->options = options;
   impl_->t_stop = options.t_stop;
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw SolverError("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(system.size(), impl_->ctx);
   impl_->dky = N_VNew_Serial(system.size(), impl_->ctx);
+  if (!impl_->y || !impl_->dky) throw SolverError("N_VNew_Serial failed (out of memory)");
   install_vector_kernels(impl_->y);  // SUNDIALS's clones of y inherit them
   install_vector_kernels(impl_->dky);
   std::memcpy(N_VGetArrayPointer_Serial(impl_->y), y0.data(), sizeof(double) * static_cast<std::size_t>(system.size()));
@@ -234,18 +264,20 @@ void TimeIntegrator::reinit(double t, const Vector& y) {
     // step instead changed nothing measurable (3,872 against 3,824 steps on the 32 x 32 grid's
     // 40-ms drop with 60 restarts).
     impl_->check(CVodeReInit(impl_->mem, t, impl_->y), "CVodeReInit");
-    CVodeSetStopTime(impl_->mem, impl_->t_stop);
+    impl_->check(CVodeSetStopTime(impl_->mem, impl_->t_stop), "CVodeSetStopTime");
   } else {
     realtype h_last = 0;
-    ERKStepGetLastStep(impl_->mem, &h_last);
+    impl_->check(ERKStepGetLastStep(impl_->mem, &h_last), "ERKStepGetLastStep");
     impl_->check(ERKStepReInit(impl_->mem, Impl::rhs, t, impl_->y), "ERKStepReInit");
-    ERKStepSetStopTime(impl_->mem, impl_->t_stop);
+    impl_->check(ERKStepSetStopTime(impl_->mem, impl_->t_stop), "ERKStepSetStopTime");
     // A one-step method needs no start-up: go on with the step size it had (its controller
     // shrinks it if the event asks for that) instead of ARKODE's first-step estimate, which
     // costs about 5 steps per restart (2,132 against 1,812 steps on the run above).
-    if (impl_->options.method == Integrator::erk && h_last > 0) ERKStepSetInitStep(impl_->mem, h_last);
+    if (impl_->options.method == Integrator::erk && h_last > 0)
+      impl_->check(ERKStepSetInitStep(impl_->mem, h_last), "ERKStepSetInitStep");
   }
-  if (!impl_->cvode && impl_->options.method == Integrator::rk4) ERKStepSetFixedStep(impl_->mem, *impl_->options.h);
+  if (!impl_->cvode && impl_->options.method == Integrator::rk4)
+    impl_->check(ERKStepSetFixedStep(impl_->mem, *impl_->options.h), "ERKStepSetFixedStep");
 }
 
 StepResult TimeIntegrator::step(double& t, Vector& y) {
@@ -273,9 +305,9 @@ std::vector<int> TimeIntegrator::roots_found() {
   std::vector<int> r(static_cast<std::size_t>(impl_->system->root_count()), 0);
   if (r.empty()) return r;
   if (impl_->cvode)
-    CVodeGetRootInfo(impl_->mem, r.data());
+    impl_->check(CVodeGetRootInfo(impl_->mem, r.data()), "CVodeGetRootInfo");
   else
-    ERKStepGetRootInfo(impl_->mem, r.data());
+    impl_->check(ERKStepGetRootInfo(impl_->mem, r.data()), "ERKStepGetRootInfo");
   return r;
 }
 
@@ -288,9 +320,9 @@ void TimeIntegrator::set_stop_time(double t) {
 double TimeIntegrator::internal_time() const {
   realtype t = 0;
   if (impl_->cvode)
-    CVodeGetCurrentTime(impl_->mem, &t);
+    impl_->check(CVodeGetCurrentTime(impl_->mem, &t), "CVodeGetCurrentTime");
   else
-    ERKStepGetCurrentTime(impl_->mem, &t);
+    impl_->check(ERKStepGetCurrentTime(impl_->mem, &t), "ERKStepGetCurrentTime");
   return t;
 }
 
@@ -301,6 +333,7 @@ IntegratorStats TimeIntegrator::stats() const {
   s.rhs_evals += impl_->rhs_before;
   s.newton_setups = impl_->newton_setups;
   s.iterative_solves = impl_->iterative_solves;
+  s.recoverable_failures = impl_->recoverable_failures;
   return s;
 }
 

@@ -12,8 +12,12 @@
 // The state vector carries dropgrid's vector kernels (core/ode/sundials/vector_kernels.hpp): the
 // Debian build of SUNDIALS's own serial kernels is unoptimised.
 //
-// Exceptions thrown by the OdeSystem never cross into C: the callbacks store them, return
-// SUNDIALS's failure code, and step() rethrows them.
+// Exceptions thrown by the OdeSystem never cross into C. A RecoverableError (core/error.hpp)
+// of rhs() or of a Newton solve returns SUNDIALS's recoverable code (+1, SUNLS_PACKAGE_FAIL_REC):
+// CVODE then retries the step smaller, and only when it gives up does step() throw a
+// SolverError (naming the last recoverable failure). Any other exception is stored, SUNDIALS
+// gets its unrecoverable code, and the call that returned rethrows it. Every SUNDIALS call's
+// return is checked; a failure is a SolverError naming the call and the flag (CV_TOO_MUCH_WORK).
 #pragma once
 
 #include <memory>
@@ -40,6 +44,7 @@ struct IntegratorStats {
   long steps = 0, rhs_evals = 0, newton_setups = 0;
   long iterative_solves = 0;  // Newton systems the OdeSystem solved without the matrix
   long linear_iterations = 0;  // their iterations in all (filled in by the problem's owner)
+  long recoverable_failures = 0;  // callbacks that threw RecoverableError (each cost a retry)
 };
 
 enum class StepResult { step, root, stop };

@@ -83,7 +83,7 @@ void finish(StructuralSystem& system, const Vector& lambda, const Eigen::MatrixX
 
 ModalResult compute_modes(StructuralSystem& system, const ModalOptions& options) {
   const int n1 = system.n_massed();
-  if (options.count < 1) throw std::invalid_argument("modes: the number of modes must be at least 1");
+  if (options.count < 1) throw UsageError("modes: the number of modes must be at least 1");
   const int count = std::min(options.count, n1);
   const Vector& m = system.condensed_mass();
   const Vector sqrt_m = m.cwiseSqrt();
@@ -109,7 +109,7 @@ ModalResult compute_modes(StructuralSystem& system, const ModalOptions& options)
 
   r.method = "lanczos";
   const double sigma = options.shift.value_or(-1e-10 * scale);
-  if (!(sigma < 0)) throw std::invalid_argument("modes: the Lanczos shift must be negative");
+  if (!(sigma < 0)) throw UsageError("modes: the Lanczos shift must be negative");
   ShiftInvertOperator op(system, sqrt_m);
   const Eigen::Index ncv = std::min<Eigen::Index>(n1, std::max(2 * count + 1, 20));
   Spectra::SymEigsShiftSolver<ShiftInvertOperator> eigs(op, count, ncv, sigma);
