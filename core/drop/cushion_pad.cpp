@@ -114,37 +114,43 @@ bool CushionPad::softening() const {
   return false;
 }
 
-void CushionPad::roots(double w, double v, double* g) const {
-  const double delta = compression(w);
-  g[0] = g[1] = g[2] = 1.0;
+std::array<PadRoot, CushionPad::kRootsPerPad> CushionPad::watched() const {
+  using R = PadRoot;
+  const R bottoming = stroke_ && !bottomed_ ? R::bottoming : R::none;
+  if (state_ == PadState::free) return {R::contact, R::none, R::none};
   if (law_ == CushionLaw::report) {
-    if (state_ == PadState::free) g[0] = delta;  // contact
-    if (on_envelope()) {
-      g[0] = v;  // stop: the node's velocity rises through 0
-      if (stroke_ && !bottomed_) g[1] = delta - *stroke_;
-    }
-    return;
+    if (on_envelope()) return {R::stop, bottoming, R::none};
+    return {R::none, R::none, R::none};  // off: the report's pad is done
   }
-  switch (state_) {
-    case PadState::free: g[0] = delta - c_; break;  // (re)contact
-    case PadState::elastic:
-    case PadState::unloaded:
-      g[0] = ke_ * (delta - c_) - envelope_(delta);  // yield onto the envelope
-      g[1] = c_ - delta;                             // separation (F reaches 0)
-      if (!stop_time_) g[2] = v;                     // first stop, elastic
-      break;
-    case PadState::crushing:
-    case PadState::bottomed: {
-      g[0] = v;  // the node turns up: unload
-      if (stroke_ && !bottomed_) g[1] = delta - *stroke_;
+  if (on_elastic_line()) return {R::yield, R::separation, stop_time_ ? R::none : R::elastic_stop};
+  if (on_envelope()) return {R::unload, bottoming, R::envelope_break};
+  return {R::none, R::none, R::none};
+}
+
+double CushionPad::root_function(PadRoot r, double delta, double v) const {
+  switch (r) {
+    case PadRoot::none: return 1.0;
+    case PadRoot::contact: return law_ == CushionLaw::report ? delta : delta - c_;
+    case PadRoot::stop:
+    case PadRoot::unload:
+    case PadRoot::elastic_stop: return v;  // the node's velocity rises through 0
+    case PadRoot::bottoming: return delta - *stroke_;
+    case PadRoot::yield: return ke_ * (delta - c_) - envelope_(delta);
+    case PadRoot::separation: return c_ - delta;  // F reaches 0
+    case PadRoot::envelope_break: {
       // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
       // massless node every change of slope is a root.
       const double b = envelope_.next_break(delta);
-      if (std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_)) g[2] = delta - b;
-      break;
+      return std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_) ? delta - b : 1.0;
     }
-    default: break;
   }
+  return 1.0;
+}
+
+void CushionPad::roots(double w, double v, double* g) const {
+  const double delta = compression(w);
+  const auto table = watched();
+  for (int s = 0; s < kRootsPerPad; ++s) g[s] = root_function(table[static_cast<std::size_t>(s)], delta, v);
 }
 
 void CushionPad::settle(double delta) {
@@ -167,66 +173,68 @@ CushionPad::Change CushionPad::start(double w, double v) {
 }
 
 CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
+  return apply(watched()[static_cast<std::size_t>(slot)], t, compression(w), v);
+}
+
+CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v) {
   const PadState from = state_;
-  const double delta = compression(w);
-  if (law_ == CushionLaw::report) {
-    if (slot == 0 && state_ == PadState::free) {
+  switch (r) {
+    case PadRoot::none: return std::nullopt;
+    case PadRoot::contact:
+      if (law_ == CushionLaw::report) {
+        state_ = v < 0 ? PadState::crushing : PadState::off;  // a graze at v = 0 is over at once
+        frozen_crush_ = delta;
+      } else {
+        state_ = contacted_ ? PadState::unloaded : PadState::elastic;
+        settle(delta);
+      }
       contacted_ = true;
-      state_ = v < 0 ? PadState::crushing : PadState::off;
-      frozen_crush_ = delta;
-    } else if (slot == 0 && on_envelope()) {
+      break;
+    case PadRoot::stop:
       state_ = PadState::off;
       frozen_crush_ = delta;
       if (!stop_time_) stop_time_ = t;
-    } else if (slot == 1 && state_ == PadState::crushing && !bottomed_) {
+      break;
+    case PadRoot::bottoming:
       bottomed_ = true;
       state_ = PadState::bottomed;
-    } else {
+      break;
+    case PadRoot::yield: state_ = envelope_state(); break;
+    case PadRoot::separation: state_ = PadState::free; break;
+    case PadRoot::elastic_stop:
+      if (!stop_time_) stop_time_ = t;  // the node stopped on the elastic line: no state change
       return std::nullopt;
+    case PadRoot::unload: {  // along a new elastic line through the current point
+      if (!stop_time_) stop_time_ = t;
+      const double f = envelope_(delta);
+      ke_ = std::max(k_, envelope_.slope(delta));
+      c_ = delta - f / ke_;
+      state_ = PadState::unloaded;
+      break;
     }
-    return std::make_pair(from, state_);
-  }
-
-  switch (state_) {
-    case PadState::free:
-      if (slot != 0) return std::nullopt;
-      state_ = contacted_ ? PadState::unloaded : PadState::elastic;
-      contacted_ = true;
-      settle(delta);
+    case PadRoot::envelope_break:
+      if (!(envelope_.slope(delta) > ke_)) return std::nullopt;  // a change of slope only (massless node: the caller refactors)
+      c_ = delta - envelope_(delta) / ke_;  // steeper than the elastic line: keep to the line
+      state_ = PadState::unloaded;
       break;
-    case PadState::elastic:
-    case PadState::unloaded:
-      if (slot == 0) {
-        state_ = envelope_state();
-      } else if (slot == 1) {
-        state_ = PadState::free;
-      } else {
-        if (!stop_time_) stop_time_ = t;  // the node stopped on the elastic line: no state change
-        return std::nullopt;
-      }
-      break;
-    case PadState::crushing:
-    case PadState::bottomed:
-      if (slot == 0) {  // unload along a new elastic line through the current point
-        if (!stop_time_) stop_time_ = t;
-        const double f = envelope_(delta);
-        ke_ = std::max(k_, envelope_.slope(delta));
-        c_ = delta - f / ke_;
-        state_ = PadState::unloaded;
-      } else if (slot == 1) {
-        bottomed_ = true;
-        state_ = PadState::bottomed;
-      } else if (envelope_.slope(delta) > ke_) {  // steeper than the elastic line: keep to the line
-        c_ = delta - envelope_(delta) / ke_;
-        state_ = PadState::unloaded;
-      } else {
-        return std::nullopt;  // a change of slope only (massless node: the caller refactors)
-      }
-      break;
-    default: return std::nullopt;
   }
   if (state_ == from) return std::nullopt;
   return std::make_pair(from, state_);
+}
+
+const char* pad_root_name(PadRoot r) {
+  switch (r) {
+    case PadRoot::none: return "none";
+    case PadRoot::contact: return "contact";
+    case PadRoot::stop: return "stop";
+    case PadRoot::bottoming: return "bottoming";
+    case PadRoot::yield: return "yield";
+    case PadRoot::separation: return "separation";
+    case PadRoot::elastic_stop: return "elastic_stop";
+    case PadRoot::unload: return "unload";
+    case PadRoot::envelope_break: return "envelope_break";
+  }
+  return "?";
 }
 
 }  // namespace dropgrid

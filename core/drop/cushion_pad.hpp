@@ -14,11 +14,22 @@
 // comes back into contact there.
 //
 // Every state change is where a root function rises through zero, so the integrator's
-// root-finding (direction +1) finds it exactly. Each pad owns kRootsPerPad root slots; a slot
-// that cannot fire returns 1. The first stop of the node after contact is also a root (it sets
-// stop_time without changing the state when the pad is elastic).
+// root-finding (direction +1) finds it exactly. Each pad owns kRootsPerPad root slots; which
+// transition (PadRoot) each slot watches follows from the law and the state, by one table
+// (CushionPad::watched):
+//
+//   law              state                slot 0        slot 1                   slot 2
+//   report           free                 contact       -                        -
+//   report           crushing, bottomed   stop          bottoming (stroke given)  -
+//   elastic_plastic  free                 contact       -                        -
+//   elastic_plastic  elastic, unloaded    yield         separation               elastic_stop (first)
+//   elastic_plastic  crushing, bottomed   unload        bottoming (stroke given)  envelope_break
+//
+// A slot that cannot fire returns 1. The first stop of the node after contact is a root in every
+// state (elastic_stop sets stop_time without changing the state).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +41,20 @@ namespace dropgrid {
 
 enum class PadState { free, elastic, crushing, unloaded, bottomed, off };
 const char* pad_state_name(PadState s);
+
+/// The transitions a pad's root slots watch (see the table above).
+enum class PadRoot {
+  none,            // the slot cannot fire in this state
+  contact,         // delta (- c) rises through 0: the node reaches the pad
+  stop,            // report: the node's velocity rises through 0 on the envelope; the pad is off
+  bottoming,       // delta rises through the stroke
+  yield,           // the elastic line's force rises to the envelope
+  separation,      // the elastic line's force falls to 0 (delta falls to c)
+  elastic_stop,    // the node first stops on the elastic line (stop_time only)
+  unload,          // elastic_plastic: the node turns up on the envelope
+  envelope_break,  // the envelope's slope changes (kept to the line when steeper, or a massless refactor)
+};
+const char* pad_root_name(PadRoot r);
 
 /// Envelope force as a function of compression: a plateau (constant, optionally stiffening with
 /// slope `bottom_slope` beyond `stroke`) or area x curve(delta / thickness), piecewise linear with
@@ -83,11 +108,20 @@ class CushionPad {
   Change start(double w, double v);
   /// Applies the change signalled by root slot `slot` at time t and (w, v); returns it.
   Change on_root(int slot, double t, double w, double v);
+  /// The transition each root slot watches in the current state.
+  std::array<PadRoot, kRootsPerPad> watched() const;
   /// Whether root slot `slot` is now the stop on the envelope (the node's velocity rising
   /// through 0), the one change analysis.event_window may take a little early.
-  bool stop_slot(int slot) const { return slot == 0 && on_envelope(); }
+  bool stop_slot(int slot) const {
+    const PadRoot r = watched()[static_cast<std::size_t>(slot)];
+    return r == PadRoot::stop || r == PadRoot::unload;
+  }
 
  private:
+  // The root function of transition r at compression delta and node velocity v (1: cannot fire).
+  double root_function(PadRoot r, double delta, double v) const;
+  // Applies transition r (PadRoot::none: nothing).
+  Change apply(PadRoot r, double t, double delta, double v);
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
   bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
   PadState envelope_state() const { return bottomed_ ? PadState::bottomed : PadState::crushing; }
