@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "core/error.hpp"
 #include "app/huge_pages.hpp"
+#include "core/error.hpp"
 #include "io/input_error.hpp"
 #include "io/output_error.hpp"
 

@@ -11,9 +11,9 @@
 #include <benchmark/benchmark.h>
 
 #include "benchmarks/peak_memory.hpp"
+#include "core/generators/grid_generator.hpp"
 #include "core/model/assembly.hpp"
 #include "core/structure/condensed_stiffness.hpp"
-#include "core/generators/grid_generator.hpp"
 #include "core/structure/modal_analysis.hpp"
 #include "core/structure/structural_system.hpp"
 

@@ -41,15 +41,15 @@
 #include <string>
 #include <vector>
 
+#include "app/huge_pages.hpp"
 #include "benchmarks/dense_baseline.hpp"
 #include "benchmarks/growth_fit.hpp"
 #include "benchmarks/peak_memory.hpp"
 #include "benchmarks/stream_triad.hpp"
-#include "core/model/assembly.hpp"
 #include "core/drop/drop_simulation.hpp"
 #include "core/generators/grid_generator.hpp"
-#include "app/huge_pages.hpp"
 #include "core/linalg/sparse_kernels.hpp"
+#include "core/model/assembly.hpp"
 
 namespace dropgrid::bench {
 namespace {

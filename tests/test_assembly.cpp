@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
+#include "core/generators/grid_generator.hpp"
 #include "core/model/assembly.hpp"
 #include "core/model/dof_map.hpp"
-#include "core/generators/grid_generator.hpp"
 #include "elements/grid_member.hpp"
 #include "tests/model_builders.hpp"
 

@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
-#include "core/structure/dense_condensation.hpp"
 #include "core/error.hpp"
 #include "core/generators/grid_generator.hpp"
+#include "core/structure/dense_condensation.hpp"
 #include "core/structure/structural_system.hpp"
 #include "tests/model_builders.hpp"
 

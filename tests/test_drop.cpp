@@ -9,8 +9,8 @@
 #include <Eigen/Dense>
 
 #include "core/drop/drop_simulation.hpp"
-#include "core/generators/grid_generator.hpp"
 #include "core/error.hpp"
+#include "core/generators/grid_generator.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
 

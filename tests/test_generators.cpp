@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/error.hpp"
 #include "core/drop/drop_simulation.hpp"
+#include "core/error.hpp"
 #include "core/generators/grid_generator.hpp"
 #include "core/generators/ladder_generator.hpp"
 #include "core/generators/platform_generator.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/structure/dense_condensation.hpp"
 #include "core/generators/grid_generator.hpp"
+#include "core/structure/dense_condensation.hpp"
 #include "core/structure/modal_analysis.hpp"
 #include "tests/model_builders.hpp"
 

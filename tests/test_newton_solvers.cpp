@@ -11,10 +11,10 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 
-#include "core/linalg/conjugate_gradient.hpp"
-#include "core/structure/dense_condensation.hpp"
 #include "core/drop/drop_simulation.hpp"
 #include "core/generators/grid_generator.hpp"
+#include "core/linalg/conjugate_gradient.hpp"
+#include "core/structure/dense_condensation.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
 

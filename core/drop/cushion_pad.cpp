@@ -53,7 +53,6 @@ double CrushForce::next_break(double delta) const {
 
 CushionPad::CushionPad(const Model& model, int index) {
   const Cushion& c = model.cushions[static_cast<std::size_t>(index)];
-  const std::string key = "cushions[" + std::to_string(index) + "]";
   node_ = c.node;
   node_id_ = model.nodes[static_cast<std::size_t>(c.node)].id;
   law_ = c.law.value_or(model.analysis.cushion_law);

@@ -75,7 +75,7 @@ class CushionPad {
  public:
   static constexpr int kRootsPerPad = 3;
 
-  /// Builds pad `index` of the model. Throws ModelError for what this version cannot do.
+  /// Builds pad `index` of the (validated) model.
   CushionPad(const Model& model, int index);
 
   int node() const { return node_; }

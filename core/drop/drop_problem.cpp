@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/model/assembly.hpp"
-#include "core/linalg/conjugate_gradient.hpp"
 #include "core/error.hpp"
+#include "core/linalg/conjugate_gradient.hpp"
 #include "core/linalg/sparse_kernels.hpp"
+#include "core/model/assembly.hpp"
 
 namespace dropgrid {
 
@@ -51,7 +51,6 @@ DropProblem::DropProblem(StructuralSystem& system)
   need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
 
   f_.resize(dofs.n_active());
-  rhs2_.resize(n2_);
   q2_ = Vector::Zero(n2_);
   v2_ = Vector::Zero(n2_);
   r1_.resize(n1_);
@@ -236,47 +235,58 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   return y;
 }
 
-std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* roots_found) {
-  std::vector<PadEvent> events;
-  const double* q = y;
-  const double* v = y + n1_;
-  // Massless state before the changes.
-  Vector q2_before, f2_before;
+DropProblem::BeforeEvent DropProblem::state_before_event(const double* q, const double* v) {
+  BeforeEvent before;
   if (n2_ > 0) {
     total_force(q, f_);
     massless(q, v, f_, true);
-    q2_before = q2_;
-    f2_before = f_.tail(n2_);
+    before.q2 = q2_;
+    before.f2 = f_.tail(n2_);
   }
-  std::vector<double> force_before(pads_.size());
+  before.pad_force.resize(pads_.size());
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
-    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
-    force_before[p] = pad_force(static_cast<int>(p), w);
+    before.pad_force[p] = pad_force(static_cast<int>(p), eq < n1_ ? q[eq] : before.q2(eq - n1_));
   }
+  return before;
+}
+
+std::vector<PadEvent> DropProblem::apply_pad_roots(double t, const double* q, const double* v, const BeforeEvent& before,
+                                                   const int* roots_found) {
+  std::vector<PadEvent> events;
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
-    const double w = eq < n1_ ? q[eq] : q2_before(eq - n1_);
-    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
+    const double w = eq < n1_ ? q[eq] : before.q2(eq - n1_);
+    const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);  // v2_ of state_before_event
     for (int s = 0; s < CushionPad::kRootsPerPad; ++s) {
       if (roots_found[p * CushionPad::kRootsPerPad + s] <= 0) continue;  // only rising crossings
       if (auto change = pads_[p].on_root(s, t, w, vn)) events.push_back({t, pads_[p].node_id(), change->first, change->second});
     }
   }
-  // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
-  if (n2_ > 0) update_pieces(q2_before);  // also after a change of slope without an event
-  if (n2_ > 0 && !events.empty()) {
-    total_force(q, f_);
-    massless(q, v, f_, false);
-    const Vector dq2 = q2_ - q2_before;
-    y[external_work_index()] += f_const_.tail(n2_).dot(dq2);
-    for (std::size_t p = 0; p < pads_.size(); ++p) {
-      const int eq = pad_eq_[p];
-      if (eq < n1_) continue;
-      const double after = pad_force(static_cast<int>(p), q2_(eq - n1_));
-      y[pad_energy_index(static_cast<int>(p))] -= 0.5 * (force_before[p] + after) * dq2(eq - n1_);
-    }
+  return events;
+}
+
+void DropProblem::book_massless_jump(const double* q, const double* v, const BeforeEvent& before, double* y) {
+  total_force(q, f_);
+  massless(q, v, f_, false);
+  const Vector dq2 = q2_ - before.q2;
+  y[external_work_index()] += f_const_.tail(n2_).dot(dq2);
+  for (std::size_t p = 0; p < pads_.size(); ++p) {
+    const int eq = pad_eq_[p];
+    if (eq < n1_) continue;
+    const double after = pad_force(static_cast<int>(p), q2_(eq - n1_));
+    y[pad_energy_index(static_cast<int>(p))] -= 0.5 * (before.pad_force[p] + after) * dq2(eq - n1_);
   }
+}
+
+std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* roots_found) {
+  const double* q = y;
+  const double* v = y + n1_;
+  const BeforeEvent before = state_before_event(q, v);
+  std::vector<PadEvent> events = apply_pad_roots(t, q, v, before, roots_found);
+  if (n2_ > 0) update_pieces(before.q2);  // also after a change of slope without an event
+  // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
+  if (n2_ > 0 && !events.empty()) book_massless_jump(q, v, before, y);
   return events;
 }
 
@@ -337,21 +347,27 @@ void DropProblem::apply_condensed(const double* x, double* y) {
   multiply_transposed(b.k21, cg_t2_.data(), y, -1.0, 1.0);
 }
 
+DropProblem::NewtonCoefficients DropProblem::newton_coefficients(double gamma) const {
+  return {1 + gamma * alpha_, gamma * beta_ + gamma * gamma};
+}
+
+void DropProblem::newton_solution(double gamma, const double* b, const double* xv, double* x) const {
+  for (int i = 0; i < n1_; ++i) {
+    x[n1_ + i] = xv[i];
+    x[i] = b[i] + gamma * xv[i];
+  }
+  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];  // the energy states have no Jacobian
+}
+
 double DropProblem::newton_condition_bound(double gamma) const {
-  const double a = 1 + gamma * alpha_;
-  const double c = gamma * beta_ + gamma * gamma;
+  const auto [a, c] = newton_coefficients(gamma);
   double kt_max = 0;
   for (std::size_t p = 0; p < pads_.size(); ++p)
     if (pad_eq_[p] < n1_) kt_max = std::max(kt_max, pads_[p].tangent(pad_delta_[p]) / m_(pad_eq_[p]));
   return 1 + (c * gershgorin_k_ + gamma * gershgorin_c_ + gamma * gamma * kt_max) / a;
 }
 
-bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* x) {
-  if (cg_iteration_bound(newton_condition_bound(gamma), kIterativeTolerance) > kIterativeMaxIterations) return false;
-  const double a = 1 + gamma * alpha_;
-  const double c = gamma * beta_ + gamma * gamma;
-  pad_tangents(cg_kt_);
-  cg_kv_.resize(n1_);
+void DropProblem::iterative_rhs(double gamma, const double* b) {
   const Eigen::Map<const Vector> bq(b, n1_), bv(b + n1_, n1_);
   // S x_v = M b_v - gamma (K* + Kt) b_q; the b_q part vanishes once Newton has met q' = v.
   cg_rhs_ = m_.cwiseProduct(bv);
@@ -360,36 +376,40 @@ bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* 
     apply_condensed(b, cg_x_.data());
     cg_rhs_ -= gamma * (cg_x_ + cg_kt_.cwiseProduct(bq));
   }
-  const Vector inv_diag = (a * m_).cwiseInverse();
+}
+
+void DropProblem::apply_newton_operator(double gamma, const double* p, double* y) {
+  const auto [a, c] = newton_coefficients(gamma);
+  apply_condensed(p, y);
+  const Eigen::Map<const Vector> pv(p, n1_);
+  Eigen::Map<Vector> yv(y, n1_);
   // Rayleigh's beta K* is the pad-free one: with stiff massless pads it is a product of its own.
-  const bool split_beta = beta_ != 0 && pads_stiffen_;
-  auto apply = [&](const double* p, double* y) {
-    apply_condensed(p, y);
-    const Eigen::Map<const Vector> pv(p, n1_);
-    Eigen::Map<Vector> yv(y, n1_);
-    if (split_beta) {
-      cs_->apply(p, cg_kv_.data());
-      yv = gamma * gamma * yv + gamma * beta_ * cg_kv_;
-    } else {
-      yv *= c;
-    }
-    yv += (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
-    if (has_dashpots_) multiply_transposed(c_d_, p, y, gamma, 1.0);
-  };
+  if (beta_ != 0 && pads_stiffen_) {
+    cs_->apply(p, cg_kv_.data());
+    yv = gamma * gamma * yv + gamma * beta_ * cg_kv_;
+  } else {
+    yv *= c;
+  }
+  yv += (a * m_ + gamma * gamma * cg_kt_).cwiseProduct(pv);
+  if (has_dashpots_) multiply_transposed(c_d_, p, y, gamma, 1.0);
+}
+
+bool DropProblem::newton_solve_iterative(double gamma, const double* b, double* x) {
+  if (cg_iteration_bound(newton_condition_bound(gamma), kIterativeTolerance) > kIterativeMaxIterations) return false;
+  pad_tangents(cg_kt_);
+  cg_kv_.resize(n1_);
+  iterative_rhs(gamma, b);
+  const Vector inv_diag = (newton_coefficients(gamma).a * m_).cwiseInverse();
+  auto apply = [&](const double* p, double* y) { apply_newton_operator(gamma, p, y); };
   const CgResult r = conjugate_gradient(apply, inv_diag, cg_rhs_, cg_x_, kIterativeTolerance, kIterativeMaxIterations + 4);
   cg_iterations_ += r.iterations;
   if (!r.converged) return false;
-  for (int i = 0; i < n1_; ++i) {
-    x[n1_ + i] = cg_x_(i);
-    x[i] = b[i] + gamma * cg_x_(i);
-  }
-  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+  newton_solution(gamma, b, cg_x_.data(), x);
   return true;
 }
 
 bool DropProblem::newton_setup(double gamma) {
-  const double a = 1 + gamma * alpha_;
-  const double c = gamma * beta_ + gamma * gamma;
+  const auto [a, c] = newton_coefficients(gamma);
   SparseMatrix m = a * system_->mass_lower() + gamma * system_->damping_lower() + c * system_->stiffness_lower();
   m.makeCompressed();
   // Pads stiffen the massed DOF they sit on by their tangent dF/d(delta) (delta = -w).
@@ -418,11 +438,7 @@ void DropProblem::newton_solve(const double* b, double* x) {
   for (int i = 0; i < n1_; ++i) newton_rhs_(i) += m_(i) * bv[i] - gamma_ * newton_kt_(i) * bq[i];
   if (n2_ > 0) multiply_transposed(blk.k12, bq, newton_rhs_.data() + n1_, -gamma_, 0.0);
   newton_factor_.solve(newton_rhs_.data(), newton_rhs_.data());
-  for (int i = 0; i < n1_; ++i) {
-    x[n1_ + i] = newton_rhs_(i);
-    x[i] = bq[i] + gamma_ * newton_rhs_(i);
-  }
-  for (int k = 2 * n1_; k < size(); ++k) x[k] = b[k];
+  newton_solution(gamma_, b, newton_rhs_.data(), x);
 }
 
 }  // namespace dropgrid

@@ -130,6 +130,29 @@ class DropProblem final : public OdeSystem {
   // Tangents of the pads on massed DOFs at the last right-hand side, as a diagonal (n1).
   void pad_tangents(Vector& kt) const;
 
+  // handle_roots, in its three parts: the massless state and pad forces before the changes; the
+  // changes of every rising root; the work of the massless DOFs' jump, 1/2 (F- + F+) dw.
+  struct BeforeEvent {
+    Vector q2, f2;
+    std::vector<double> pad_force;
+  };
+  BeforeEvent state_before_event(const double* q, const double* v);
+  std::vector<PadEvent> apply_pad_roots(double t, const double* q, const double* v, const BeforeEvent& before,
+                                        const int* roots_found);
+  void book_massless_jump(const double* q, const double* v, const BeforeEvent& before, double* y);
+
+  // The Newton system's coefficients: a = 1 + gamma alpha, c = gamma beta + gamma².
+  struct NewtonCoefficients {
+    double a, c;
+  };
+  NewtonCoefficients newton_coefficients(double gamma) const;
+  // x from the solved velocity part x_v: x_q = b_q + gamma x_v, energy states x = b.
+  void newton_solution(double gamma, const double* b, const double* xv, double* x) const;
+  // The iterative solve's right-hand side M b_v - gamma (K* + Kt) b_q, into cg_rhs_.
+  void iterative_rhs(double gamma, const double* b);
+  // y = S p, S = a M* + gamma C_d + c K* + gamma² Kt (cg_kt_ the tangents).
+  void apply_newton_operator(double gamma, const double* p, double* y);
+
   StructuralSystem* system_;
   CondensedStiffness* cs_;
   int n1_, n2_;
@@ -148,7 +171,7 @@ class DropProblem final : public OdeSystem {
   double initial_kinetic_ = 0;
 
   // Scratch (this object is not thread-safe).
-  Vector f_, rhs2_, q2_, v2_, r1_, kv_, cv_;
+  Vector f_, q2_, v2_, r1_, kv_, cv_;
   Eigen::MatrixXd x2_, x3_;
   Kinematics kinematics_;
 

@@ -1,7 +1,8 @@
 // simulate(): the drop run. Integrates a DropProblem from impact to t_end, writes history rows
 // at exact multiples of the output interval (dense output inside the step that contains them),
-// restarts the integrator at every pad event, and tracks the peaks of the continuous solution
-// (every step end, its midpoint, every output row and every event instant).
+// restarts the integrator at every pad event (grouped by the EventWindow when analysis asks),
+// and tracks the peaks of the continuous solution (RunTracker: every step end, its midpoint,
+// every output row and every event instant).
 //
 // A solver failure does not throw: the result says `complete = false`, with the time reached and
 // the reason, and the history stays as far as it got.
@@ -13,28 +14,10 @@
 #include <vector>
 
 #include "core/drop/drop_problem.hpp"
+#include "core/drop/run_tracker.hpp"
 #include "core/ode/time_integrator.hpp"
-#include "elements/grid_member.hpp"
 
 namespace dropgrid {
-
-struct NodePeaks {
-  int node_id = 0;
-  double peak_accel_g = 0, min_accel_g = 0, min_w = 0, max_w = 0;
-};
-
-struct PadSummary {
-  int node_id = 0;
-  double max_crush = 0;
-  std::optional<double> stop_time;
-  bool bottomed = false;
-  double energy = 0;  // work the node did on the pad
-};
-
-struct MemberPeaks {
-  int a_id = 0, b_id = 0;
-  double max_moment = 0, max_torque = 0;
-};
 
 struct EnergySummary {
   double initial = 0, kinetic = 0, strain = 0, external_work = 0, cushion = 0, damping = 0, balance_error = 0;
@@ -52,17 +35,6 @@ struct DropResult {
   std::vector<PadSummary> pads;     // model order
   std::vector<MemberPeaks> members;  // model order
   EnergySummary energy;
-};
-
-/// The whole structure at one history row, for field output (e.g. a ParaView series). The
-/// references are valid during the callback only.
-struct Snapshot {
-  double t = 0;
-  long row = 0;                   // index of the history row, 0 at t = 0
-  const Kinematics& kinematics;   // every active DOF, DofMap numbering
-  const std::vector<MemberEndForces>& members;  // model order
-  const std::vector<double>& pad_force;         // model order
-  const std::vector<double>& pad_crush;
 };
 
 /// Receives the run as it goes (history rows and events), e.g. to stream them to files.

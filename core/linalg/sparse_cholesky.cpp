@@ -8,8 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/linalg/blas_threads.hpp"
 #include "core/error.hpp"
+#include "core/linalg/blas_threads.hpp"
 #include "core/linalg/parallel.hpp"
 #include "core/linalg/supernodal_solve.hpp"
 
@@ -36,9 +36,6 @@ const char* ordering_name(Ordering ordering) {
 struct SparseCholesky::Impl {
   cholmod_common common{};
   cholmod_factor* factor = nullptr;
-  cholmod_dense* x = nullptr;  // solve workspace, reused between calls
-  cholmod_dense* y = nullptr;
-  cholmod_dense* e = nullptr;
   std::string last_error;
   SupernodalView view;  // of `factor` after a successful supernodal factorization
 
@@ -63,9 +60,6 @@ struct SparseCholesky::Impl {
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
-    if (x) cholmod_free_dense(&x, &common);
-    if (y) cholmod_free_dense(&y, &common);
-    if (e) cholmod_free_dense(&e, &common);
     cholmod_finish(&common);
   }
 
@@ -169,8 +163,8 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
   }
   factorized_ = true;
   const cholmod_factor* f = impl_->factor;
-  if (f->is_super)
-    impl_->view = supernodal_view(n_, static_cast<int>(f->nsuper), static_cast<const int*>(f->super), static_cast<const int*>(f->pi),
+  if (!f->is_super) throw SolverError("CHOLMOD returned a simplicial factor where a supernodal one was asked for");
+  impl_->view = supernodal_view(n_, static_cast<int>(f->nsuper), static_cast<const int*>(f->super), static_cast<const int*>(f->pi),
                                   static_cast<const int*>(f->px), static_cast<const int*>(f->s), static_cast<const double*>(f->x),
                                   static_cast<const int*>(f->Perm));
   return result;
@@ -194,27 +188,9 @@ void SparseCholesky::solve(const double* b, double* x, int ncols) {
     }
     return;
   }
-  const cholmod_factor* f = impl_->factor;
-  if (f->is_super) {
-    if (x != b) std::memcpy(x, b, sizeof(double) * static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));
-    supernodal_solve(impl_->view, x, ncols, solve_work_);
-    return;
-  }
-  cholmod_dense rhs{};
-  rhs.nrow = static_cast<size_t>(n_);
-  rhs.ncol = static_cast<size_t>(ncols);
-  rhs.nzmax = rhs.nrow * rhs.ncol;
-  rhs.d = rhs.nrow;
-  rhs.x = const_cast<double*>(b);
-  rhs.z = nullptr;
-  rhs.xtype = CHOLMOD_REAL;
-  rhs.dtype = CHOLMOD_DOUBLE;
-  const BlasThreadScope serial_blas(1);  // BLAS-2 sweeps: threads only add synchronisation
-  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &rhs, nullptr, &impl_->x, nullptr, &impl_->y,
-                                &impl_->e, &impl_->common);
-  impl_->check("solve");
-  if (!ok) throw SolverError("CHOLMOD solve failed");
-  std::memcpy(x, impl_->x->x, sizeof(double) * rhs.nzmax);
+  // The factor is supernodal (common.supernodal; factorize checks): dropgrid's own solves.
+  if (x != b) std::memcpy(x, b, sizeof(double) * static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols));
+  supernodal_solve(impl_->view, x, ncols, solve_work_);
 }
 
 Vector SparseCholesky::solve(const Vector& b) {

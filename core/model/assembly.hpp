@@ -5,9 +5,9 @@
 // entries are summed in element order, so the result is bit-for-bit the same for any thread count.
 #pragma once
 
+#include "core/linalg/sparse_types.hpp"
 #include "core/model/dof_map.hpp"
 #include "core/model/element_list.hpp"
-#include "core/linalg/sparse_types.hpp"
 
 namespace dropgrid {
 

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "core/model/assembly.hpp"
 #include "core/error.hpp"
+#include "core/model/assembly.hpp"
 
 namespace dropgrid {
 

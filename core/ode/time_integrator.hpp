@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/sparse_types.hpp"
 #include "core/model/model.hpp"
 #include "core/ode/ode_system.hpp"
-#include "core/linalg/sparse_types.hpp"
 
 namespace dropgrid {
 

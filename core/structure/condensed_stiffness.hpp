@@ -13,8 +13,8 @@
 
 #include <stdexcept>
 
-#include "core/model/partitioned_matrix.hpp"
 #include "core/linalg/block_cholesky.hpp"
+#include "core/model/partitioned_matrix.hpp"
 
 namespace dropgrid {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/structure/dense_condensation.hpp"
 #include "core/error.hpp"
 #include "core/linalg/sparse_cholesky.hpp"
+#include "core/structure/dense_condensation.hpp"
 
 namespace dropgrid {
 

@@ -1,7 +1,7 @@
 #include "core/structure/structural_system.hpp"
 
-#include "core/model/assembly.hpp"
 #include "core/error.hpp"
+#include "core/model/assembly.hpp"
 #include "core/model/validate.hpp"
 
 namespace dropgrid {

@@ -13,10 +13,10 @@
 #include <memory>
 #include <string>
 
-#include "core/structure/condensed_stiffness.hpp"
 #include "core/model/dof_map.hpp"
 #include "core/model/element_list.hpp"
 #include "core/model/model.hpp"
+#include "core/structure/condensed_stiffness.hpp"
 
 namespace dropgrid {
 
@@ -28,7 +28,7 @@ struct SystemOptions {
 
 class StructuralSystem {
  public:
-  StructuralSystem(const Model& model, SystemOptions options = {});
+  explicit StructuralSystem(const Model& model, SystemOptions options = {});
 
   const Model& model() const { return *model_; }
   const ElementList& elements() const { return elements_; }

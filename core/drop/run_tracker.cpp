@@ -1,0 +1,123 @@
+#include "core/drop/run_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dropgrid {
+namespace {
+
+// Extreme value of the parabola through (-1, f0), (0, fm), (1, f1) on [-1, 1]; fm when its
+// vertex lies outside. Its error is O((omega h)^3) of the amplitude, where the middle sample
+// alone misses a peak by up to (omega h)^2 / 32.
+double vertex(double f0, double fm, double f1) {
+  const double curvature = f0 - 2 * fm + f1;
+  if (curvature == 0) return fm;
+  const double s = (f0 - f1) / (2 * curvature);
+  if (!(std::abs(s) < 1)) return fm;
+  return fm + 0.5 * s * (f1 - f0) + 0.5 * s * s * curvature;
+}
+
+}  // namespace
+
+RunTracker::RunTracker(DropProblem& problem)
+    : p_(problem), model_(problem.system().model()), dofs_(problem.system().dofs()) {
+  for (int n : model_.output_nodes) nodes_.push_back({model_.nodes[static_cast<std::size_t>(n)].id, 0, 0, 0, 0});
+  for (std::size_t i = 0; i < model_.cushions.size(); ++i) pads_.push_back({p_.pads()[i].node_id(), 0, std::nullopt, false, 0});
+  for (const Member& m : model_.members)
+    members_.push_back({model_.nodes[static_cast<std::size_t>(m.a)].id, model_.nodes[static_cast<std::size_t>(m.b)].id, 0, 0});
+  const ElementList& els = p_.system().elements();
+  for (std::size_t i = 0; i < model_.members.size(); ++i) member_elements_.push_back(static_cast<const GridMember*>(els[i].get()));
+  end_forces_.resize(members_.size());
+  pad_force_.assign(pads_.size(), 0.0);
+  pad_crush_.assign(pads_.size(), 0.0);
+}
+
+Snapshot RunTracker::snapshot(double t, long row) const {
+  return {t, row, p_.last_kinematics(), end_forces_, pad_force_, pad_crush_};
+}
+
+void RunTracker::sample(const double* y, const double* ydot, std::vector<double>* row) {
+  const Kinematics& k = p_.kinematics(y, ydot);
+  sample_nodes(k, row);
+  sample_pads(k, row);
+  sample_members(k);
+  last_u_ = k.u;
+}
+
+void RunTracker::sample_nodes(const Kinematics& k, std::vector<double>* row) {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
+    const double w = eq >= 0 ? k.u(eq) : 0.0, v = eq >= 0 ? k.v(eq) : 0.0, a = eq >= 0 ? k.a(eq) : 0.0;
+    peak(nodes_[i], w, a);
+    if (row) {
+      row->push_back(w);
+      row->push_back(v);
+      row->push_back(a);
+    }
+  }
+  started_ = true;
+}
+
+void RunTracker::sample_pads(const Kinematics& k, std::vector<double>* row) {
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    const double w = k.u(p_.pad_equation(static_cast<int>(i)));
+    const double crush = p_.pads()[i].crush(w);
+    pads_[i].max_crush = std::max(pads_[i].max_crush, crush);
+    if (row) {
+      pad_force_[i] = p_.pad_force(static_cast<int>(i), w);
+      pad_crush_[i] = crush;
+      row->push_back(pad_force_[i]);
+      row->push_back(crush);
+    }
+  }
+}
+
+void RunTracker::sample_members(const Kinematics& k) {
+  ElementVector ue(6);
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const GridMember& m = *member_elements_[i];
+    const auto dofs = m.dofs();
+    for (int j = 0; j < 6; ++j) {
+      const int eq = dofs_.index(dofs[j].node, dofs[j].dof);
+      ue(j) = eq >= 0 ? k.u(eq) : 0.0;
+    }
+    const MemberEndForces f = m.end_forces(ue);
+    end_forces_[i] = f;
+    members_[i].max_moment = std::max(members_[i].max_moment, f.max_abs_moment());
+    members_[i].max_torque = std::max(members_[i].max_torque, f.max_abs_torque());
+  }
+}
+
+void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
+                               const double* yd1) {
+  const int n1 = p_.n1();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
+    if (eq < 0 || eq >= n1) continue;
+    const double w = vertex(y0[eq], ym[eq], y1[eq]);
+    const double a = vertex(yd0[n1 + eq], ydm[n1 + eq], yd1[n1 + eq]);
+    peak(nodes_[i], ym[eq], ydm[n1 + eq]);
+    peak(nodes_[i], w, a);
+  }
+}
+
+void RunTracker::on_event(const PadEvent& e) {
+  if (e.to != PadState::bottomed) return;
+  for (PadSummary& p : pads_)
+    if (p.node_id == e.node_id) p.bottomed = true;
+}
+
+void RunTracker::peak(NodePeaks& n, double w, double a) {
+  const double ag = model_.gravity > 0 ? a / model_.gravity : a;
+  if (!started_) {
+    n.peak_accel_g = n.min_accel_g = ag;
+    n.min_w = n.max_w = w;
+    return;
+  }
+  n.peak_accel_g = std::max(n.peak_accel_g, ag);
+  n.min_accel_g = std::min(n.min_accel_g, ag);
+  n.min_w = std::min(n.min_w, w);
+  n.max_w = std::max(n.max_w, w);
+}
+
+}  // namespace dropgrid

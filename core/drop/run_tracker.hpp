@@ -1,0 +1,84 @@
+// RunTracker: what a drop run keeps between outputs. It samples the structure (every output
+// node, pad and member) at given states, keeps the running peaks of the continuous solution and
+// the member end forces and pad values of the last history row, and hands out a Snapshot of the
+// whole structure for field output.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/drop/drop_problem.hpp"
+#include "elements/grid_member.hpp"
+
+namespace dropgrid {
+
+struct NodePeaks {
+  int node_id = 0;
+  double peak_accel_g = 0, min_accel_g = 0, min_w = 0, max_w = 0;
+};
+
+struct PadSummary {
+  int node_id = 0;
+  double max_crush = 0;
+  std::optional<double> stop_time;
+  bool bottomed = false;
+  double energy = 0;  // work the node did on the pad
+};
+
+struct MemberPeaks {
+  int a_id = 0, b_id = 0;
+  double max_moment = 0, max_torque = 0;
+};
+
+/// The whole structure at one history row, for field output (e.g. a ParaView series). The
+/// references are valid during the callback only.
+struct Snapshot {
+  double t = 0;
+  long row = 0;                   // index of the history row, 0 at t = 0
+  const Kinematics& kinematics;   // every active DOF, DofMap numbering
+  const std::vector<MemberEndForces>& members;  // model order
+  const std::vector<double>& pad_force;         // model order
+  const std::vector<double>& pad_crush;
+};
+
+class RunTracker {
+ public:
+  explicit RunTracker(DropProblem& problem);
+
+  /// Full sample at the state (y, y'): peaks of output nodes, pads and members; with `row`, the
+  /// history row's values are appended to it (history_columns order after t).
+  void sample(const double* y, const double* ydot, std::vector<double>* row);
+  /// Peaks of the massed output nodes inside a step, from their values at its start (0), middle
+  /// (m) and end (1).
+  void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
+                     const double* yd1);
+  void on_event(const PadEvent& e);
+  /// The structure at the last sample that made a history row.
+  Snapshot snapshot(double t, long row) const;
+
+  /// Displacements of every active DOF at the last sample.
+  const Vector& last_displacements() const { return last_u_; }
+  std::vector<NodePeaks>& nodes() { return nodes_; }
+  std::vector<PadSummary>& pads() { return pads_; }
+  std::vector<MemberPeaks>& members() { return members_; }
+
+ private:
+  void peak(NodePeaks& n, double w, double a);
+  void sample_nodes(const Kinematics& k, std::vector<double>* row);
+  void sample_pads(const Kinematics& k, std::vector<double>* row);
+  void sample_members(const Kinematics& k);
+
+  DropProblem& p_;
+  const Model& model_;
+  const DofMap& dofs_;
+  std::vector<const GridMember*> member_elements_;
+  std::vector<NodePeaks> nodes_;
+  std::vector<PadSummary> pads_;
+  std::vector<MemberPeaks> members_;
+  Vector last_u_;
+  std::vector<MemberEndForces> end_forces_;    // at the last sample
+  std::vector<double> pad_force_, pad_crush_;  // at the last history row
+  bool started_ = false;
+};
+
+}  // namespace dropgrid
