@@ -1,4 +1,4 @@
-// Model reader: a YAML (or JSON) model file, as defined by ../shared/spec/model-format.md, into
+// Model reader: a YAML (or JSON) model file, as defined by docs/model-format.md, into
 // a validated Model. All input is checked before anything is built; the first problem throws
 // InputError with one line "FILE:LINE:COLUMN: KEY: what is wrong".
 #pragma once

@@ -1,4 +1,4 @@
-// Writes a Model as a model file of the contract (../shared/spec/model-format.md), for
+// Writes a Model as a model file of the contract (docs/model-format.md), for
 // `dropgrid generate`. Sections are written as rigidities {EI, GJ}; masses given as weight are
 // written as weight. The file reads back into the same model (tested).
 #pragma once

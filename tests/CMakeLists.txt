@@ -143,3 +143,8 @@ dropgrid_cli_test(generate_ladder_station STATUS 1 LINES 1 ABSENT truck.yaml
 dropgrid_cli_test(generate_ladder_law STATUS 1 LINES 1 ABSENT truck.yaml
   OUTPUT "--law elastic_plastic needs honeycomb pads"
   ARGS generate ladder --law elastic_plastic -o truck.yaml)
+
+# The contract in the repository is the workplace's contract (skipped where ../shared is absent).
+add_test(NAME docs.contract_copy COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_contract_copy.cmake)
+set_tests_properties(docs.contract_copy PROPERTIES LABELS docs SKIP_REGULAR_EXPRESSION "nothing to compare")

@@ -1,5 +1,5 @@
 // Model: the validated, unit-consistent description of one drop problem, as read from a model
-// file (see ../shared/spec/model-format.md). Plain data; node references are internal node
+// file (see docs/model-format.md). Plain data; node references are internal node
 // indices (0-based, in the order of `nodes`), ids are kept for messages and output. Every
 // quantity is in the model's own consistent units (`units`), masses already divided by g.
 #pragma once
