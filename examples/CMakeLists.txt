@@ -1,29 +1,33 @@
-# Every example runs under ctest, as in its README.
+# Every example runs under ctest, as in its README, and its summary.json is compared field by
+# field with the committed answer (EXAMPLE.answer.json: the example integrated again by another
+# method at a far tighter tolerance, with per-field tolerances; tests/examples/make_answer.py
+# writes it and says where each tolerance comes from).
+find_program(DROPGRID_PYTHON3 python3 REQUIRED)
+set(compare ${PROJECT_SOURCE_DIR}/tests/examples/compare_summary.py)
+
 add_test(NAME example.platform.modes
          COMMAND dropgrid modes ${CMAKE_CURRENT_SOURCE_DIR}/platform/platform.yaml -n 8
                  --out ${CMAKE_CURRENT_BINARY_DIR}/platform)
 set_tests_properties(example.platform.modes PROPERTIES LABELS example
   PASS_REGULAR_EXPRESSION "rigid-body modes: 3")
 
-add_test(NAME example.platform.drop
-         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/platform/platform.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/platform)
-set_tests_properties(example.platform.drop PROPERTIES LABELS example
-  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
-
-foreach(case m37 m37_with_m7)
-  add_test(NAME example.m37.${case}
-           COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/m37/${case}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/${case})
-  set_tests_properties(example.m37.${case} PROPERTIES LABELS example
+# dropgrid_example(NAME MODEL): runs MODEL (a path under examples/) into its own folder, then
+# compares the summary with MODEL's answer file.
+function(dropgrid_example name model)
+  get_filename_component(stem ${model} NAME_WE)
+  get_filename_component(dir ${model} DIRECTORY)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME example.${name}
+           COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/${model} --out ${out})
+  set_tests_properties(example.${name} PROPERTIES LABELS example FIXTURES_SETUP example_${name}
     PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
-endforeach()
+  add_test(NAME example.${name}.answer
+           COMMAND ${DROPGRID_PYTHON3} ${compare} ${out}/summary.json ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${stem}.answer.json)
+  set_tests_properties(example.${name}.answer PROPERTIES LABELS example FIXTURES_REQUIRED example_${name})
+endfunction()
 
-add_test(NAME example.truck
-         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/truck/truck.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/truck)
-set_tests_properties(example.truck PROPERTIES LABELS example
-  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
-
-add_test(NAME example.airdrop_platform
-         COMMAND dropgrid run ${CMAKE_CURRENT_SOURCE_DIR}/airdrop_platform/platform_truck.yaml
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/airdrop_platform)
-set_tests_properties(example.airdrop_platform PROPERTIES LABELS example
-  PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(0[7-9]|1[0-9])")
+dropgrid_example(platform.drop platform/platform.yaml)
+dropgrid_example(m37.m37 m37/m37.yaml)
+dropgrid_example(m37.m37_with_m7 m37/m37_with_m7.yaml)
+dropgrid_example(truck truck/truck.yaml)
+dropgrid_example(airdrop_platform airdrop_platform/platform_truck.yaml)

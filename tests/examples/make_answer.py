@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Writes the answer file of an example: its results by an independent integration.
+
+  make_answer.py DROPGRID MODEL.yaml ANSWER.json
+
+The example is run again with ARKODE's explicit Dormand-Prince method (`erk`) at rtol 1e-11,
+atol 1e-13, in place of its own implicit BDF at rtol 1e-8: another method family, another error
+control, three orders of magnitude tighter. What the two runs share is the model and dropgrid's
+event logic; the answer checks that the example's results are converged in time (and stay so),
+not that the model is right. Tolerances: see TOLERANCES below.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+# Measured (the five examples, bdf 1e-8 against these answers, December 2026): peak and minimum
+# accelerations differ by up to 2.6e-3 relative (truck: BDF's fewer, longer steps sample the
+# stiff wheel modes' peaks less closely; a peak's parabola through three samples of a step is
+# good to O((omega h)^3)), member moments by 8.5e-4, displacements, crush and pad energies by
+# 6.1e-7, stop times by 4.3e-7 s. The rules allow about twice to ten times that, so that a change
+# of behaviour (a missed or extra event, a lost peak, an energy leak) fails while a change of
+# rounding does not. Members that carry no moment by symmetry show rounding (1e-10 of a largest
+# moment of 4e5): their absolute tolerance is 1e-8 of the model's largest. The energies at t_end
+# are snapshots of a structure still vibrating, whose phase the two integrators keep to about
+# 4e-8 of the impact energy (truck: strain energy 1.511 against 1.516, of 1.3e5): 1e-5 of it.
+TOLERANCES = [
+    {"path": "stats*", "skip": True},
+    {"path": "model.rtol", "skip": True},
+    {"path": "integrator", "skip": True},
+    {"path": "energy.balance_error", "max": 1e-6},  # the examples' own criterion (issue 20 will tighten it)
+    {"path": "nodes.*.peak_accel_g", "rel": 5e-3, "abs": 1e-2},
+    {"path": "nodes.*.min_accel_g", "rel": 5e-3, "abs": 1e-2},
+    {"path": "members.*.max_moment", "rel": 2e-3},  # abs: see main()
+    {"path": "members.*.max_torque", "rel": 2e-3},
+    {"path": "cushions.*.stop_time", "abs": 5e-6},
+    {"path": "energy.*", "rel": 1e-5},  # abs: see main()
+    {"path": "*", "rel": 1e-5, "abs": 1e-7},
+]
+
+
+def reference_model(text):
+    out, in_analysis = [], False
+    for line in text.splitlines():
+        if line.startswith("analysis:"):
+            in_analysis = True
+        elif line and not line.startswith(" "):
+            in_analysis = False
+        if in_analysis and line.strip().startswith(("rtol:", "atol:")):
+            continue
+        if in_analysis and line.strip().startswith("integrator:"):
+            out += ["  integrator: erk", "  rtol: 1.0e-11", "  atol: 1.0e-13"]
+            continue
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def main():
+    dropgrid, model, answer_path = sys.argv[1:4]
+    with open(model) as f:
+        text = reference_model(f.read())
+    with tempfile.TemporaryDirectory() as tmp:
+        ref = os.path.join(tmp, "reference.yaml")
+        with open(ref, "w") as f:
+            f.write(text)
+        subprocess.run([dropgrid, "run", ref, "--out", os.path.join(tmp, "out"), "-q"], check=True)
+        with open(os.path.join(tmp, "out", "summary.json")) as f:
+            summary = json.load(f)
+    summary.pop("stats", None)
+    tolerances = [dict(r) for r in TOLERANCES]
+    largest = max([m["max_moment"] for m in summary["members"]] + [m["max_torque"] for m in summary["members"]] + [0.0])
+    for r in tolerances:
+        if r["path"].startswith("members."):
+            r["abs"] = 1e-8 * largest
+        if r["path"] == "energy.*":
+            r["abs"] = 1e-5 * summary["energy"]["initial"]
+    answer = {
+        "source": "dropgrid run of this example with integrator erk (ARKODE Dormand-Prince) at rtol 1e-11, "
+                  "atol 1e-13 instead of its bdf at rtol 1e-8 (tests/examples/make_answer.py)",
+        "tolerances": tolerances,
+        "expected": summary,
+    }
+    with open(answer_path, "w") as f:
+        json.dump(answer, f, indent=1)
+        f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
