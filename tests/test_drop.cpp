@@ -367,57 +367,8 @@ analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol
 }
 
 
-TEST(M37, RegressionAgainstStoredValues) {
-  // Stored values from the report's own method, fixed-step RK4 with h = 1 us (40,000 steps),
-  // run once with `dropgrid run` (examples/m37/m37.yaml with integrator rk4, h 1e-6); the run
-  // tested here is BDF at rtol 1e-8, an independent integration of the same model. The physics
-  // behind the numbers is checked elsewhere (M37.StopsLikeARigidBodyOfItsWeight). Tolerances:
-  // stop times 1e-6 s and peak decelerations 1e-3 (the agreement between integrators;
-  // peaks are sampled at step ends and midpoints), strokes and displacements 1e-5 relative (BDF's
-  // rtol 1e-8 accumulated over ~2,000 steps and 10 restarts).
-  struct Pad { int node; double stop, crush; };
-  const Pad pads[] = {{1, 0.027744995832150857, 1.630303645125237}, {3, 0.027756754194036594, 1.6387197614590494},
-                      {4, 0.028030466749872036, 1.6453778244398245}, {13, 0.027652434885510505, 1.6310766929105214},
-                      {14, 0.02787371244876622, 1.641629606125758}};
-  struct Node { int id; double peak_g, min_w; };
-  const Node nodes[] = {{1, 13.770170950004832, -1.6557419777427012}, {5, 24.04911968983108, -1.6469413566277384},
-                        {2, 12.760348559636624, -1.6693739198566069}, {6, 32.882410106899925, -1.6833857844950408},
-                        {13, 11.07614497247373, -1.6577363998307797}, {14, 11.0, -1.6699313143095735}};
-  struct Row { double t, w1, w2, w13; };
-  const Row rows[] = {{0.01, -0.9656789818, -0.96743647, -0.9661917875},
-                      {0.02, -1.50515607, -1.511719448, -1.506181513},
-                      {0.03, -1.630739145, -1.642835167, -1.632097734}};
-
-  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
-  StructuralSystem s(l.model);
-  DropProblem p(s);
-  const std::vector<std::string> cols = history_columns(l.model);
-  auto col = [&](const std::string& name) { return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin()); };
-  std::vector<std::pair<double, std::vector<double>>> history;
-  DropObserver obs;
-  obs.row = [&](double t, const std::vector<double>& row) { history.emplace_back(t, row); };
-  const DropResult r = simulate(p, obs);
-  ASSERT_TRUE(r.complete);
-  for (std::size_t i = 0; i < 5; ++i) {
-    ASSERT_EQ(r.pads[i].node_id, pads[i].node);
-    EXPECT_NEAR(*r.pads[i].stop_time, pads[i].stop, 1e-6) << "pad " << pads[i].node;
-    EXPECT_NEAR(r.pads[i].max_crush, pads[i].crush, 1e-5 * pads[i].crush) << "pad " << pads[i].node;
-  }
-  for (const Node& n : nodes) {
-    const auto it = std::find_if(r.nodes.begin(), r.nodes.end(), [&](const NodePeaks& x) { return x.node_id == n.id; });
-    ASSERT_NE(it, r.nodes.end());
-    EXPECT_NEAR(it->peak_accel_g, n.peak_g, 1e-3 * n.peak_g) << "node " << n.id;
-    EXPECT_NEAR(it->min_w, n.min_w, 1e-5 * std::abs(n.min_w)) << "node " << n.id;
-  }
-  for (const Row& row : rows) {
-    const auto it = std::find_if(history.begin(), history.end(), [&](const auto& h) { return std::abs(h.first - row.t) < 1e-12; });
-    ASSERT_NE(it, history.end()) << row.t;
-    EXPECT_NEAR(it->second[col("w_1")], row.w1, 1e-5 * std::abs(row.w1)) << "t = " << row.t;
-    EXPECT_NEAR(it->second[col("w_2")], row.w2, 1e-5 * std::abs(row.w2)) << "t = " << row.t;
-    EXPECT_NEAR(it->second[col("w_13")], row.w13, 1e-5 * std::abs(row.w13)) << "t = " << row.t;
-  }
-}
-
+// The M37 regression is M37.AgreesWithTheExactPiecewiseSolution (test_m37_exact.cpp): against an
+// independent exact solution, not against values dropgrid once wrote.
 
 // Exact solution of a linear two-mass system M x'' + K x = f over one phase (constant K, f):
 // modal superposition in y = M^1/2 x; a zero eigenvalue (rigid mode) moves with constant
