@@ -247,7 +247,6 @@ class Reader {
       const CushionLaw law = c.law.value_or(m_.analysis.cushion_law);
       if (c.material >= 0) {
         const CushionMaterial& mat = m_.cushion_materials[c.material];
-        if (!c.stroke && mat.densification_strain) c.stroke = *c.thickness * *mat.densification_strain;
         if (law == CushionLaw::elastic_plastic && !mat.modulus)
           item.at("material").fail("law elastic_plastic needs the modulus of cushion material '" + mat.name + "'");
       } else if (law == CushionLaw::elastic_plastic) {

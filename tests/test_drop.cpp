@@ -633,6 +633,50 @@ TEST(Events, WindowIsReadCheckedAndWrittenBack) {
 }
 
 TEST(Events, HundredsOfPads) {
+  // 400 masses of 10 lbf, each on its own report pad of force W (G_i + 1) with G_i spread from 6
+  // to 14 (and no members: each node is its own rigid body). Closed form per pad: it decelerates
+  // at a_i = G_i g from v0 = sqrt(2 g h), stops at t_i = v0 / a_i having crushed v0² / (2 a_i).
+  // 400 stops at 400 distinct times, each a restart. Tolerances: the stop is a root of the
+  // velocity, piecewise linear in t, located to the root-finder's precision; the motion is
+  // quadratic, which erk's interpolant holds to rounding: 1e-9 relative.
+  Model m;
+  m.units = UnitSystem::ips;
+  m.gravity = standard_gravity(m.units);
+  const int n = 400;
+  const double weight = 10, h = 18, v0 = std::sqrt(2 * m.gravity * h);
+  std::vector<double> G(n);
+  for (int i = 0; i < n; ++i) {
+    m.nodes.push_back({i + 1, 12.0 * (i % 20), 12.0 * (i / 20)});
+    G[static_cast<std::size_t>(i)] = 6 + 8.0 * i / (n - 1);
+    m.masses.push_back({i, weight / m.gravity, 0, 0, true});
+    Cushion c;
+    c.node = i;
+    c.force = weight * (G[static_cast<std::size_t>(i)] + 1);
+    m.cushions.push_back(c);
+  }
+  m.index_nodes();
+  m.drop = {true, h, -v0};
+  m.analysis.given = true;
+  m.analysis.t_end = 0.06;  // the last stop: v0 / (6 g) = 0.051 s
+  m.analysis.output_interval = 1e-3;
+  m.analysis.integrator = Integrator::erk;
+  m.output_nodes = {0};
+  std::vector<PadEvent> events;
+  const DropResult r = run_collecting_events(m, events);
+  ASSERT_TRUE(r.complete) << r.failure;
+  for (int i = 0; i < n; ++i) {
+    const double a = G[static_cast<std::size_t>(i)] * m.gravity;
+    const PadSummary& p = r.pads[static_cast<std::size_t>(i)];
+    ASSERT_TRUE(p.stop_time) << "pad " << i;
+    EXPECT_NEAR(*p.stop_time, v0 / a, 1e-9 * v0 / a) << "pad " << i;
+    EXPECT_NEAR(p.max_crush, v0 * v0 / (2 * a), 1e-9 * v0 * v0 / (2 * a)) << "pad " << i;
+  }
+  EXPECT_EQ(events.size(), 2u * n);  // contact at 0, stop
+  EXPECT_GE(r.restarts, n - 1);      // stops closer than the root tolerance may share one
+  EXPECT_LT(r.energy.balance_error, 1e-9);
+}
+
+TEST(Events, HundredsOfPadsOnAFlexibleGrid) {
   // A 21 x 21 grid with a report pad at every other node (121 pads): every pad starts crushing
   // at impact, and each changes state at most once more; events come in time order and the
   // energy balance closes (the many restarts do not spoil the integration).

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/drop/drop_simulation.hpp"
 #include "core/error.hpp"
@@ -26,9 +27,13 @@ double total_pad_force(const Model& m) {
   return f;
 }
 
-// Written and read back, a model must be the same model (to the 12 digits written).
+// Written and read back, a model must be the same model (to the 12 digits written): every key
+// of the contract, compared one by one.
 void expect_same_model(const Model& a, const Model& b) {
   auto near = [](double x, double y) { return std::abs(x - y) <= 1e-11 * std::max(1.0, std::abs(x)); };
+  auto near_opt = [&](const std::optional<double>& x, const std::optional<double>& y) {
+    return x.has_value() == y.has_value() && (!x || near(*x, *y));
+  };
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.units, b.units);
   EXPECT_TRUE(near(a.gravity, b.gravity));
@@ -42,32 +47,77 @@ void expect_same_model(const Model& a, const Model& b) {
     EXPECT_EQ(a.members[i].a, b.members[i].a);
     EXPECT_EQ(a.members[i].b, b.members[i].b);
     const Section &sa = a.sections[static_cast<std::size_t>(a.members[i].section)], &sb = b.sections[static_cast<std::size_t>(b.members[i].section)];
+    EXPECT_EQ(sa.name, sb.name) << "member " << i;
     EXPECT_TRUE(near(sa.EI, sb.EI) && near(sa.GJ, sb.GJ)) << "member " << i;
   }
   ASSERT_EQ(a.springs.size(), b.springs.size());
-  for (std::size_t i = 0; i < a.springs.size(); ++i) EXPECT_TRUE(near(a.springs[i].k, b.springs[i].k));
+  for (std::size_t i = 0; i < a.springs.size(); ++i) {
+    EXPECT_EQ(a.springs[i].a, b.springs[i].a);
+    EXPECT_EQ(a.springs[i].b, b.springs[i].b);
+    EXPECT_TRUE(near(a.springs[i].k, b.springs[i].k)) << "spring " << i;
+  }
+  ASSERT_EQ(a.dampers.size(), b.dampers.size());
+  for (std::size_t i = 0; i < a.dampers.size(); ++i) {
+    EXPECT_EQ(a.dampers[i].a, b.dampers[i].a);
+    EXPECT_EQ(a.dampers[i].b, b.dampers[i].b);
+    EXPECT_TRUE(near(a.dampers[i].c, b.dampers[i].c)) << "damper " << i;
+  }
   ASSERT_EQ(a.masses.size(), b.masses.size());
   for (std::size_t i = 0; i < a.masses.size(); ++i) {
     EXPECT_EQ(a.masses[i].node, b.masses[i].node);
-    EXPECT_TRUE(near(a.masses[i].m, b.masses[i].m) && near(a.masses[i].Iy, b.masses[i].Iy)) << "mass " << i;
+    EXPECT_EQ(a.masses[i].given_as_weight, b.masses[i].given_as_weight) << "mass " << i;
+    EXPECT_TRUE(near(a.masses[i].m, b.masses[i].m) && near(a.masses[i].Ix, b.masses[i].Ix) && near(a.masses[i].Iy, b.masses[i].Iy))
+        << "mass " << i;
+  }
+  ASSERT_EQ(a.loads.size(), b.loads.size());
+  for (std::size_t i = 0; i < a.loads.size(); ++i) {
+    EXPECT_EQ(a.loads[i].node, b.loads[i].node);
+    EXPECT_TRUE(near(a.loads[i].force, b.loads[i].force)) << "load " << i;
+  }
+  ASSERT_EQ(a.cushion_materials.size(), b.cushion_materials.size());
+  for (std::size_t i = 0; i < a.cushion_materials.size(); ++i) {
+    const CushionMaterial &x = a.cushion_materials[i], &y = b.cushion_materials[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_TRUE(near_opt(x.stress, y.stress) && near_opt(x.modulus, y.modulus) && near_opt(x.densification_strain, y.densification_strain))
+        << "cushion material " << x.name;
+    ASSERT_EQ(x.curve.size(), y.curve.size());
+    for (std::size_t k = 0; k < x.curve.size(); ++k)
+      EXPECT_TRUE(near(x.curve[k].first, y.curve[k].first) && near(x.curve[k].second, y.curve[k].second)) << x.name << " point " << k;
   }
   ASSERT_EQ(a.cushions.size(), b.cushions.size());
   for (std::size_t i = 0; i < a.cushions.size(); ++i) {
-    EXPECT_EQ(a.cushions[i].node, b.cushions[i].node);
-    EXPECT_EQ(a.cushions[i].force.has_value(), b.cushions[i].force.has_value());
-    if (a.cushions[i].force) {
-      EXPECT_TRUE(near(*a.cushions[i].force, *b.cushions[i].force));
-    }
-    if (a.cushions[i].area) {
-      EXPECT_TRUE(near(*a.cushions[i].area, *b.cushions[i].area));
-    }
+    const Cushion &x = a.cushions[i], &y = b.cushions[i];
+    EXPECT_EQ(x.node, y.node);
+    EXPECT_EQ(x.material, y.material) << "cushion " << i;
+    EXPECT_EQ(x.law, y.law) << "cushion " << i;
+    EXPECT_TRUE(near_opt(x.force, y.force)) << "cushion " << i << " force";
+    EXPECT_TRUE(near_opt(x.area, y.area)) << "cushion " << i << " area";
+    EXPECT_TRUE(near_opt(x.thickness, y.thickness)) << "cushion " << i << " thickness";
+    EXPECT_TRUE(near_opt(x.stroke, y.stroke)) << "cushion " << i << " stroke";
+    EXPECT_TRUE(near(x.gap, y.gap)) << "cushion " << i << " gap";
   }
+  EXPECT_EQ(a.drop.given, b.drop.given);
+  EXPECT_TRUE(near_opt(a.drop.height, b.drop.height));
   EXPECT_TRUE(near(a.drop.velocity, b.drop.velocity));
+  EXPECT_TRUE(near(a.damping.alpha, b.damping.alpha) && near(a.damping.beta, b.damping.beta));
+  EXPECT_TRUE(near_opt(a.damping.ratio, b.damping.ratio) && near_opt(a.damping.f1, b.damping.f1) && near_opt(a.damping.f2, b.damping.f2));
+  const Analysis &x = a.analysis, &y = b.analysis;
+  EXPECT_EQ(x.given, y.given);
+  if (x.given) {
+    EXPECT_TRUE(near(x.t_end, y.t_end) && near(x.output_interval, y.output_interval));
+    EXPECT_EQ(x.integrator, y.integrator);
+    EXPECT_TRUE(near(x.rtol, y.rtol) && near(x.atol, y.atol) && near_opt(x.h, y.h));
+    EXPECT_EQ(x.cushion_law, y.cushion_law);
+    EXPECT_EQ(x.max_steps, y.max_steps);
+    EXPECT_EQ(x.newton_solver, y.newton_solver);
+    EXPECT_TRUE(near(x.event_window, y.event_window));
+  }
   EXPECT_EQ(a.output_nodes, b.output_nodes);
 }
 
 TEST(ModelWriter, ExamplesAndGeneratedModelsReadBackUnchanged) {
-  for (const char* file : {"/examples/m37/m37.yaml", "/examples/m37/m37_with_m7.yaml", "/examples/platform/platform.yaml"}) {
+  for (const char* file : {"/examples/m37/m37.yaml", "/examples/m37/m37_with_m7.yaml", "/examples/platform/platform.yaml",
+                           "/examples/truck/truck.yaml", "/examples/airdrop_platform/platform_truck.yaml", "/tests/cli/every_key.yaml"}) {
     const LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + file);
     SCOPED_TRACE(file);
     expect_same_model(l.model, read_model_text(model_yaml(l.model, "round trip"), "again.yaml").model);

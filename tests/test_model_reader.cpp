@@ -98,8 +98,9 @@ TEST(ModelReader, ReadsEveryKeyOfTheSpecExample) {
   EXPECT_EQ(hc.curve.size(), 5u);
   ASSERT_EQ(m.cushions.size(), 2u);
   EXPECT_EQ(*m.cushions[0].force, 247.0);
-  EXPECT_FALSE(m.cushions[0].stroke);  // a force pad has no stroke unless given
-  EXPECT_DOUBLE_EQ(*m.cushions[1].stroke, 3.0 * 0.70);  // thickness * densification_strain
+  EXPECT_FALSE(pad_stroke(m, m.cushions[0]));  // a force pad has no stroke unless given
+  EXPECT_FALSE(m.cushions[1].stroke);           // the model keeps what the file says ...
+  EXPECT_DOUBLE_EQ(*pad_stroke(m, m.cushions[1]), 3.0 * 0.70);  // ... the default is thickness * densification_strain
   EXPECT_EQ(m.cushions[1].gap, 0.1);
   EXPECT_EQ(*m.cushions[1].law, CushionLaw::elastic_plastic);
   EXPECT_DOUBLE_EQ(m.drop.velocity, -std::sqrt(2 * 386.04 * 18.0));

@@ -57,7 +57,7 @@ CushionPad::CushionPad(const Model& model, int index) {
   node_id_ = model.nodes[static_cast<std::size_t>(c.node)].id;
   law_ = c.law.value_or(model.analysis.cushion_law);
   gap_ = c.gap;
-  stroke_ = c.stroke;
+  stroke_ = pad_stroke(model, c);
   if (c.force) {
     envelope_.constant = *c.force;
   } else {
@@ -70,8 +70,8 @@ CushionPad::CushionPad(const Model& model, int index) {
       envelope_.constant = *m.stress * *c.area;
     if (law_ == CushionLaw::elastic_plastic) {
       k_ = ke_ = *m.modulus * *c.area / *c.thickness;
-      if (m.curve.empty() && c.stroke) {  // plateau, stiffening past the stroke
-        envelope_.stroke = *c.stroke;
+      if (m.curve.empty() && stroke_) {  // plateau, stiffening past the stroke
+        envelope_.stroke = *stroke_;
         envelope_.bottom_slope = k_;
       }
     }

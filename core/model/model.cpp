@@ -13,6 +13,14 @@ void Model::index_nodes() {
   for (std::size_t i = 0; i < nodes.size(); ++i) index_of_id_.emplace(nodes[i].id, static_cast<int>(i));
 }
 
+std::optional<double> pad_stroke(const Model& model, const Cushion& c) {
+  if (c.stroke) return c.stroke;
+  if (c.material < 0 || !c.thickness) return std::nullopt;
+  const CushionMaterial& m = model.cushion_materials[static_cast<std::size_t>(c.material)];
+  if (!m.densification_strain) return std::nullopt;
+  return *c.thickness * *m.densification_strain;
+}
+
 double standard_gravity(UnitSystem units) { return units == UnitSystem::ips ? 386.088 : 9.80665; }
 
 const char* unit_system_name(UnitSystem units) { return units == UnitSystem::ips ? "ips" : "si"; }

@@ -72,7 +72,7 @@ struct Cushion {
   std::optional<double> area;
   std::optional<double> thickness;
   int material = -1;                // index into Model::cushion_materials, -1 = none
-  std::optional<double> stroke;     // crush available before bottoming
+  std::optional<double> stroke;     // crush available before bottoming, as given (pad_stroke() derives the default)
   double gap = 0;                   // clearance to the ground at t = 0
   std::optional<CushionLaw> law;    // overrides Analysis::cushion_law
 };
@@ -129,6 +129,10 @@ struct Model {
  private:
   std::unordered_map<int, int> index_of_id_;
 };
+
+/// The crush available to pad `c` before it bottoms: its stroke, or else its thickness times the
+/// densification strain of its material (model-format.md, "cushions"); none when neither is given.
+std::optional<double> pad_stroke(const Model& model, const Cushion& c);
 
 /// Standard gravity of a unit system (ips: 386.088 in/s², si: 9.80665 m/s²).
 double standard_gravity(UnitSystem units);
