@@ -159,6 +159,68 @@ TEST(TimeIntegrator, SundialsFailuresNameTheCallAndTheFlag) {
   }
 }
 
+// y'' = -omega² y, y(0) = 1, y'(0) = 0: y = cos(omega t). Newton systems solved exactly.
+class Oscillator final : public OdeSystem {
+ public:
+  static constexpr double kOmega = 2 * 3.141592653589793;
+  int size() const override { return 2; }
+  void rhs(double, const double* y, double* ydot) override {
+    ydot[0] = y[1];
+    ydot[1] = -kOmega * kOmega * y[0];
+  }
+  int root_count() const override { return 0; }
+  void roots(double, const double*, double*) override {}
+  bool newton_setup(double gamma) override {
+    gamma_ = gamma;
+    return true;
+  }
+  void newton_solve(const double* b, double* x) override {
+    // (I - gamma J) x = b, J = [0 1; -w² 0]: [1, -g; g w², 1] x = b.
+    const double g = gamma_, w2 = kOmega * kOmega, det = 1 + g * g * w2;
+    x[0] = (b[0] + g * b[1]) / det;
+    x[1] = (b[1] - g * w2 * b[0]) / det;
+  }
+
+ private:
+  double gamma_ = 0;
+};
+
+// |y(1) - cos(omega)| with fixed steps h (t = 1 is a whole number of steps).
+double fixed_step_error(Integrator method, int order, double h) {
+  Oscillator osc;
+  IntegratorOptions o;
+  o.method = method;
+  o.h = h;
+  o.max_order = order;
+  o.t_stop = 1.0;
+  o.iterative_newton = false;
+  Vector y(2);
+  y << 1.0, 0.0;
+  TimeIntegrator integ(osc, o, 0.0, y);
+  double t = 0;
+  while (t < 1.0 - 1e-12) integ.step(t, y);
+  // Displacement and scaled velocity: at t = 1 (one period) the displacement alone sees only the
+  // amplitude error, of an order higher than the phase error that the velocity shows.
+  const double w = Oscillator::kOmega;
+  return std::max(std::abs(y(0) - std::cos(w)), std::abs(y(1) + w * std::sin(w)) / w);
+}
+
+// Observed order p = log2(e(h) / e(h/2)) over two halvings. The theory: rk4 is of order 4, BDF at order 1
+// (backward Euler) of order 1. Tolerance 0.15 on p: the steps are small enough (omega h <= 0.13)
+// that the next term of the error expansion changes p by less than that (measured: 3.98-4.00 and
+// 0.99-1.01). CVODE offers no fixed order above 1 at a fixed step: with the error test disabled
+// its order selection stays at 1 (measured: max order 2 or 3 give order 1), so higher BDF orders
+// are checked through their tolerance (M37 and the closed-form tests), not here.
+TEST(TimeIntegrator, ObservedOrderUnderStepHalving) {
+  struct Case { Integrator method; int order; double h; double expected; };
+  for (const Case c : {Case{Integrator::rk4, 0, 1.0 / 50, 4.0}, Case{Integrator::bdf, 1, 1.0 / 400, 1.0}}) {
+    const double e1 = fixed_step_error(c.method, c.order, c.h), e2 = fixed_step_error(c.method, c.order, c.h / 2),
+                 e3 = fixed_step_error(c.method, c.order, c.h / 4);
+    EXPECT_NEAR(std::log2(e1 / e2), c.expected, 0.15) << integrator_name(c.method) << " order " << c.order << ": " << e1 << ", " << e2;
+    EXPECT_NEAR(std::log2(e2 / e3), c.expected, 0.15) << integrator_name(c.method) << " order " << c.order << ": " << e2 << ", " << e3;
+  }
+}
+
 // An exception inside BlockCholesky's parallel solve (a block whose factorization failed) comes
 // out of the OpenMP region as the exception; without the carrier the program would terminate.
 TEST(TimeIntegrator, ExceptionsLeaveOpenMpRegionsAsExceptions) {

@@ -52,7 +52,7 @@ IntegratorOptions integrator_options(const Analysis& an) {
   io.method = an.integrator;
   io.rtol = an.rtol;
   io.atol = an.atol;
-  io.h = an.h;
+  if (an.integrator == Integrator::rk4) io.h = an.h;  // the contract's h is rk4's step only
   io.t_stop = an.t_end;
   io.max_steps = an.max_steps;
   io.iterative_newton = an.newton_solver == NewtonSolver::automatic;

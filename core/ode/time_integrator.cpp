@@ -168,7 +168,15 @@ struct TimeIntegrator::Impl {
       check(CVodeInit(mem, rhs, t0, y), "CVodeInit");
       check(CVodeSetUserData(mem, this), "CVodeSetUserData");
       check(CVodeSetErrHandlerFn(mem, on_error, this), "CVodeSetErrHandlerFn");
-      check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
+      if (options.h) {  // fixed steps: an error test that always passes, h its only step
+        check(CVodeSStolerances(mem, 1e6, 1e6), "CVodeSStolerances");
+        check(CVodeSetInitStep(mem, *options.h), "CVodeSetInitStep");
+        check(CVodeSetMinStep(mem, *options.h), "CVodeSetMinStep");
+        check(CVodeSetMaxStep(mem, *options.h), "CVodeSetMaxStep");
+      } else {
+        check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
+      }
+      if (options.max_order > 0) check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd");
       check(CVodeSetMaxNumSteps(mem, 100000000L), "CVodeSetMaxNumSteps");
       check(CVodeSetStopTime(mem, options.t_stop), "CVodeSetStopTime");
       if (nroots > 0) {
@@ -193,11 +201,16 @@ struct TimeIntegrator::Impl {
       check(ERKStepSetMaxNumSteps(mem, 100000000L), "ERKStepSetMaxNumSteps");
       check(ERKStepSetStopTime(mem, options.t_stop), "ERKStepSetStopTime");
       if (options.method == Integrator::rk4) {
-        // Classical fourth-order Runge-Kutta (the report's method), no embedding.
-        realtype c[4] = {0, 0.5, 0.5, 1};
-        realtype A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0};
-        realtype b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
-        rk4 = ARKodeButcherTable_Create(4, 4, 0, c, A, b, nullptr);
+        // Classical fourth-order Runge-Kutta (the report's method), no embedding, written with a
+        // fifth stage f(t + h, y_n+1) of weight 0 that makes it "first same as last". SUNDIALS 6.4
+        // takes any table whose last node is c_s = 1 for FSAL and reuses the last stage's f as
+        // f(y_n+1); plain RK4 (c4 = 1, last row of A not b) then loses an order
+        // (llnl/sundials#311; found here by TimeIntegrator.ObservedOrderUnderStepHalving). With
+        // the fifth stage the reuse is right, and the cost is the same 4 evaluations a step.
+        realtype c[5] = {0, 0.5, 0.5, 1, 1};
+        realtype A[25] = {0, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0, 1, 0, 0, 1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
+        realtype b[5] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
+        rk4 = ARKodeButcherTable_Create(5, 4, 0, c, A, b, nullptr);
         if (!rk4) throw SolverError("ARKodeButcherTable_Create failed (out of memory)");
         check(ERKStepSetTable(mem, rk4), "ERKStepSetTable");
         check(ERKStepSetFixedStep(mem, *options.h), "ERKStepSetFixedStep");

@@ -34,7 +34,10 @@ namespace dropgrid {
 struct IntegratorOptions {
   Integrator method = Integrator::bdf;
   double rtol = 1e-8, atol = 1e-10;
-  std::optional<double> h;  // fixed step (rk4)
+  // Fixed step: rk4's step; for bdf and adams, steps of exactly h without error control (for
+  // convergence studies; the contract's analysis.h is rk4's only).
+  std::optional<double> h;
+  int max_order = 0;        // bdf, adams: highest order used (0: CVODE's, 5 and 12)
   double t_stop = 0;        // never step past this time
   long max_steps = 0;       // steps allowed in all, over every restart (0 = no limit)
   bool iterative_newton = true;  // ask OdeSystem::newton_solve_iterative first (bdf, adams)
