@@ -22,6 +22,7 @@ dropgrid_add_test(test_time_integrator test_time_integrator.cpp)
 target_link_libraries(test_vector_kernels PRIVATE dropgrid_sundials)  # tests an internal header
 
 dropgrid_add_test(test_model_reader test_model_reader.cpp)
+dropgrid_add_test(test_validate test_validate.cpp)
 dropgrid_add_test(test_results_io test_results_io.cpp)
 dropgrid_add_test(test_generators test_generators.cpp)
 
