@@ -208,9 +208,11 @@ double fixed_step_error(Integrator method, int order, double h) {
 // Observed order p = log2(e(h) / e(h/2)) over two halvings. The theory: rk4 is of order 4, BDF at order 1
 // (backward Euler) of order 1. Tolerance 0.15 on p: the steps are small enough (omega h <= 0.13)
 // that the next term of the error expansion changes p by less than that (measured: 3.98-4.00 and
-// 0.99-1.01). CVODE offers no fixed order above 1 at a fixed step: with the error test disabled
-// its order selection stays at 1 (measured: max order 2 or 3 give order 1), so higher BDF orders
-// are checked through their tolerance (M37 and the closed-form tests), not here.
+// 0.99-1.01). CVODE offers no fixed order above 1 at a fixed step: it changes the order only
+// together with the step (when the step would grow by 1.5 or more), which hmin = hmax = h
+// forbids, so it stays at its starting order 1 (measured: max order 2 or 3 still give order 1,
+// with the error test loose or tight). Higher BDF orders are checked through their tolerance
+// (M37 against its exact solution, the closed-form tests), not here.
 TEST(TimeIntegrator, ObservedOrderUnderStepHalving) {
   struct Case { Integrator method; int order; double h; double expected; };
   for (const Case c : {Case{Integrator::rk4, 0, 1.0 / 50, 4.0}, Case{Integrator::bdf, 1, 1.0 / 400, 1.0}}) {
