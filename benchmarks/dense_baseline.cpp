@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "core/ode/time_integrator.hpp"
 
 namespace dropgrid::bench {
@@ -17,7 +18,7 @@ DenseGridDrop::DenseGridDrop(StructuralSystem& system) : n1_(system.n_massed()) 
   for (int i = 0; i < n1_; ++i)
     if (dofs.dof(i).dof == Dof::w) f_const_(i) -= m_(i) * model.gravity;
   if (system.n_massless() > 0 && system.loads().tail(system.n_massless()).cwiseAbs().maxCoeff() > 0)
-    throw std::invalid_argument("dense baseline: loads on massless DOFs are not supported");
+    throw UsageError("dense baseline: loads on massless DOFs are not supported");
   // K22⁻¹ explicitly, as the report did, then K* = K11 - K12 (K22⁻¹ K21).
   const Eigen::MatrixXd k22 = Eigen::MatrixXd(b.k22_lower).selfadjointView<Eigen::Lower>();
   const Eigen::MatrixXd k22_inverse = k22.llt().solve(Eigen::MatrixXd::Identity(k22.rows(), k22.cols()));
@@ -26,7 +27,7 @@ DenseGridDrop::DenseGridDrop(StructuralSystem& system) : n1_(system.n_massed()) 
   for (std::size_t p = 0; p < model.cushions.size(); ++p) {
     const Cushion& c = model.cushions[p];
     const int eq = dofs.index(c.node, Dof::w);
-    if (eq < 0 || eq >= n1_ || !c.force) throw std::invalid_argument("dense baseline: force pads on massed nodes only");
+    if (eq < 0 || eq >= n1_ || !c.force) throw UsageError("dense baseline: force pads on massed nodes only");
     pad_eq_.push_back(eq);
     pad_force_.push_back(*c.force);
   }

@@ -116,8 +116,9 @@ class DropProblem final : public OdeSystem {
   const StructuralSystem& system() const { return *system_; }
 
  private:
-  // f = constant forces + pad forces, in DofMap numbering, for massed displacements q (pads on
-  // massless nodes have constant crush forces, so they need no q2).
+  // f = constant forces + pad forces, in DofMap numbering, for massed displacements q. A pad on a
+  // massless node adds the constant part of its current piece F = A + s delta; its stiffness s
+  // is in K22' (update_pieces), so no q2 is needed here.
   void total_force(const double* q, Vector& f) const;
   // Solves for q2 (and v2 when want_v2) from q, v and f.
   void massless(const double* q, const double* v, const Vector& f, bool want_v2);
