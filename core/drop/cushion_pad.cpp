@@ -134,7 +134,13 @@ double CushionPad::root_function(PadRoot r, double delta, double v) const {
     case PadRoot::unload:
     case PadRoot::elastic_stop: return v;  // the node's velocity rises through 0
     case PadRoot::bottoming: return delta - *stroke_;
-    case PadRoot::yield: return ke_ * (delta - c_) - envelope_(delta);
+    case PadRoot::yield:
+      // The elastic line's force rising to the envelope, while the pad is loaded (the node moving
+      // down, v < 0): yielding is a loading event. Where the line lies on the envelope (it left a
+      // branch at least as steep as k, ke = that slope) the difference is rounding, and without
+      // the second term it would put a pad that is unloading straight back onto the envelope,
+      // pushing while its node rises. Only the sign of -v matters.
+      return std::min(ke_ * (delta - c_) - envelope_(delta), -v);
     case PadRoot::separation: return c_ - delta;  // F reaches 0
     case PadRoot::envelope_break: {
       // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
