@@ -4,6 +4,8 @@
 // never pushes a node that rises off its envelope.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,27 @@ TEST(CushionCases, BottomedPadsThatUnloadDoNotPushTheirRisingNodes) {
   for (const PadSummary& p : r.result.pads) EXPECT_GT(p.energy, 0) << "pad " << p.node_id;
   for (const PadSummary& p : r.result.pads) EXPECT_TRUE(p.bottomed) << "pad " << p.node_id;
   EXPECT_LT(en.balance_error, 1e-6);  // issue 20 asks 1e-8: not there yet (2.9e-7)
+}
+
+TEST(CushionCases, AMassAtRestLandsOnItsPad) {
+  // 10 lbf at rest (drop velocity 0) on an elastic_plastic pad, k = modulus area / thickness =
+  // 1500 x 4 / 3 = 2000 lbf/in, plateau 27.8 x 4 = 111 lbf: gravity alone loads it, far below
+  // the plateau, so the pad stays elastic and the mass oscillates undamped about the static crush
+  // delta_s = W / k: delta(t) = delta_s (1 - cos(omega t)), omega = sqrt(k g / W), first stop at
+  // pi / omega with delta = 2 delta_s. (It used to fall through the pad at -1 g: its contact root
+  // is exactly 0 at t = 0.) Tolerances 1e-6 relative: bdf at rtol 1e-8 on a linear oscillator.
+  const CaseRun r = run_case("rest_start_falls_through_pad.yaml");
+  ASSERT_TRUE(r.result.complete) << r.result.failure;
+  const double W = 10, k = 2000, g = standard_gravity(UnitSystem::ips), ds = W / k, omega = std::sqrt(k * g / W);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events[0].t, 0.0);
+  EXPECT_EQ(r.events[0].to, PadState::elastic);
+  const PadSummary& p = r.result.pads[0];
+  EXPECT_NEAR(p.max_crush, 2 * ds, 1e-6 * 2 * ds);
+  ASSERT_TRUE(p.stop_time);
+  EXPECT_NEAR(*p.stop_time, std::numbers::pi / omega, 1e-6 * std::numbers::pi / omega);
+  EXPECT_NEAR(r.result.nodes[0].min_w, -2 * ds, 1e-6 * 2 * ds);
+  EXPECT_NEAR(r.result.nodes[0].max_w, 0.0, 1e-6 * ds);
 }
 
 }  // namespace

@@ -162,13 +162,16 @@ void CushionPad::settle(double delta) {
   if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) && envelope_.slope(delta) < ke_) state_ = envelope_state();
 }
 
-CushionPad::Change CushionPad::start(double w, double v) {
+CushionPad::Change CushionPad::start(double w, double v, double a) {
   const double delta = compression(w);
-  if (delta < 0 || (delta == 0 && v >= 0)) return std::nullopt;  // clear of the ground, or leaving it
+  // Clear of the ground, or touching it and leaving it (at rest: accelerating away from it). A
+  // node at rest that accelerates into the pad is in contact: its contact root, exactly 0 at
+  // t = 0, would never be seen rising through 0.
+  if (delta < 0 || (delta == 0 && (v > 0 || (v == 0 && a >= 0)))) return std::nullopt;
   const PadState from = state_;
   contacted_ = true;
   if (law_ == CushionLaw::report) {
-    state_ = v < 0 ? PadState::crushing : PadState::off;
+    state_ = v < 0 ? PadState::crushing : PadState::off;  // at rest: not moving down, so it does nothing
     frozen_crush_ = delta;
   } else {
     state_ = PadState::elastic;

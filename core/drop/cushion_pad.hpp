@@ -104,8 +104,10 @@ class CushionPad {
   void roots(double w, double v, double* g) const;
 
   using Change = std::optional<std::pair<PadState, PadState>>;
-  /// State at t = 0 from the initial displacement and velocity; returns the change, if any.
-  Change start(double w, double v);
+  /// State at t = 0 from the node's initial displacement, velocity and acceleration (the last
+  /// with the pad free; it decides for a node that touches the pad at rest: moving into it, it
+  /// is in contact); returns the change, if any.
+  Change start(double w, double v, double a);
   /// Applies the change signalled by root slot `slot` at time t and (w, v); returns it.
   Change on_root(int slot, double t, double w, double v);
   /// The transition each root slot watches in the current state.

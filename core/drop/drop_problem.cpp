@@ -216,11 +216,20 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
     if (dofs.dof(i).dof == Dof::w) y(n1_ + i) = model.drop.velocity;
   initial_kinetic_ = kinetic_energy(y.data());
   // Pads in contact at impact. Massless nodes are still at 0 and move with the drop velocity
-  // (a rigid translation), so their state is decided like a massed node's.
+  // (a rigid translation), so their state is decided like a massed node's. A pad touching a node
+  // at rest decides by the node's acceleration with every pad free.
+  Vector free_accel;
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (model.drop.velocity == 0 && pads_[p].gap() == 0 && free_accel.size() == 0) {
+      Vector ydot(size());
+      rhs(0.0, y.data(), ydot.data());
+      free_accel = kinematics(y.data(), ydot.data()).a;
+    }
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
     const double v = dofs.dof(eq).dof == Dof::w ? model.drop.velocity : 0.0;
-    if (auto change = pads_[p].start(0.0, v)) events.push_back({0.0, pads_[p].node_id(), change->first, change->second});
+    const double a = free_accel.size() > 0 ? free_accel(eq) : 0.0;
+    if (auto change = pads_[p].start(0.0, v, a)) events.push_back({0.0, pads_[p].node_id(), change->first, change->second});
   }
   // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0.
   if (n2_ > 0) {
