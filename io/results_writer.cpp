@@ -98,7 +98,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   for (const PadSummary& p : r.pads)
     pads.push_back({{"node", p.node_id}, {"max_crush", p.max_crush},
                     {"stop_time", p.stop_time ? json(*p.stop_time) : json(nullptr)},
-                    {"bottomed", p.bottomed}, {"energy", p.energy}});
+                    {"bottomed", p.bottomed}, {"energy", p.energy}, {"stored", p.stored}, {"dissipated", p.dissipated}});
   s["cushions"] = pads;
   json members = json::array();
   for (const MemberPeaks& mp : r.members)
@@ -106,7 +106,8 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   s["members"] = members;
   const EnergySummary& e = r.energy;
   s["energy"] = {{"initial", e.initial}, {"kinetic", e.kinetic}, {"strain", e.strain}, {"external_work", e.external_work},
-                 {"cushion", e.cushion}, {"damping", e.damping}, {"balance_error", e.balance_error}};
+                 {"cushion", e.cushion}, {"damping", e.damping}, {"balance_error", e.balance_error},
+                 {"cushion_stored", e.cushion_stored}, {"cushion_dissipated", e.cushion_dissipated}};
   return s.dump(1) + "\n";
 }
 

@@ -78,6 +78,13 @@ TEST(CushionCases, BottomedPadsThatUnloadDoNotPushTheirRisingNodes) {
   for (const PadSummary& p : r.result.pads) EXPECT_GT(p.energy, 0) << "pad " << p.node_id;
   for (const PadSummary& p : r.result.pads) EXPECT_TRUE(p.bottomed) << "pad " << p.node_id;
   EXPECT_LT(en.balance_error, 1e-6);  // issue 20 asks 1e-8: not there yet (2.9e-7)
+  // The ledger: what the pads took is crush energy, not a store they give back more of.
+  for (const PadSummary& p : r.result.pads) {
+    EXPECT_GE(p.stored, 0) << "pad " << p.node_id;
+    EXPECT_GT(p.dissipated, 0) << "pad " << p.node_id;
+    EXPECT_NEAR(p.stored + p.dissipated, p.energy, 1e-12 * p.energy);
+  }
+  EXPECT_NEAR(en.cushion_stored + en.cushion_dissipated, en.cushion, 1e-12 * en.cushion);
 }
 
 TEST(CushionCases, AMassAtRestLandsOnItsPad) {
@@ -99,6 +106,13 @@ TEST(CushionCases, AMassAtRestLandsOnItsPad) {
   EXPECT_NEAR(*p.stop_time, std::numbers::pi / omega, 1e-6 * std::numbers::pi / omega);
   EXPECT_NEAR(r.result.nodes[0].min_w, -2 * ds, 1e-6 * 2 * ds);
   EXPECT_NEAR(r.result.nodes[0].max_w, 0.0, 1e-6 * ds);
+  // An elastic pad dissipates nothing: all its energy is stored, ½ k delta² at the end, to the
+  // integration's accuracy. After 8.8 periods bdf at rtol 1e-8 is off in phase by about 4e-7
+  // (measured: stored energy 7e-7 below the closed form, dissipated -5e-8, of a largest stored
+  // energy ½ k (2 delta_s)² = 0.1): allowed 5e-6 of that largest.
+  const double delta_end = ds * (1 - std::cos(omega * r.loaded.model.analysis.t_end)), e_max = 0.5 * k * 4 * ds * ds;
+  EXPECT_NEAR(p.stored, 0.5 * k * delta_end * delta_end, 5e-6 * e_max);
+  EXPECT_NEAR(p.dissipated, 0.0, 5e-6 * e_max);
 }
 
 }  // namespace

@@ -86,6 +86,14 @@ double CushionPad::crush(double w) const {
   }
 }
 
+double CushionPad::stored_energy(double delta) const {
+  if (law_ == CushionLaw::report) return 0.0;
+  const double f = force(delta);
+  if (on_elastic_line()) return f > 0 ? 0.5 * f * f / ke_ : 0.0;
+  if (on_envelope()) return 0.5 * f * f / std::max(k_, envelope_.slope(delta));
+  return 0.0;
+}
+
 double CushionPad::force(double delta) const {
   if (on_envelope()) return envelope_(delta);
   if (on_elastic_line()) return std::max(0.0, ke_ * (delta - c_));

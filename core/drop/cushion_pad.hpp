@@ -89,6 +89,10 @@ class CushionPad {
   double compression(double w) const { return -(w + gap_); }
   /// Compression for the history: delta in contact, c when separated, frozen after a report stop.
   double crush(double w) const;
+  /// Elastic energy the pad holds at compression delta, what it would give back unloading now:
+  /// ½ F² / ke' with ke' the slope of the line it would unload along (ke on the elastic line,
+  /// max(k, envelope slope) on the envelope); 0 for the rigid-plastic law `report` and when free.
+  double stored_energy(double delta) const;
   /// Upward force on the node for compression delta in the current state.
   double force(double delta) const;
   /// dF/d delta in the current state (for the Newton matrix).

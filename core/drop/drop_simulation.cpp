@@ -182,7 +182,12 @@ class DropRun {
     for (std::size_t i = 0; i < pads.size(); ++i) {
       pads[i].energy = y_(problem_.pad_energy_index(static_cast<int>(i)));
       pads[i].stop_time = problem_.pads()[i].stop_time();
+      const CushionPad& pad = problem_.pads()[i];
+      pads[i].stored = pad.stored_energy(pad.compression(track_.last_displacements()(problem_.pad_equation(static_cast<int>(i)))));
+      pads[i].dissipated = pads[i].energy - pads[i].stored;
       en.cushion += pads[i].energy;
+      en.cushion_stored += pads[i].stored;
+      en.cushion_dissipated += pads[i].dissipated;
     }
     const double divisor = en.initial > 0 ? en.initial : std::abs(en.external_work);
     const double imbalance = en.initial + en.external_work - en.kinetic - en.strain - en.cushion - en.damping;

@@ -21,6 +21,7 @@ namespace dropgrid {
 
 struct EnergySummary {
   double initial = 0, kinetic = 0, strain = 0, external_work = 0, cushion = 0, damping = 0, balance_error = 0;
+  double cushion_stored = 0, cushion_dissipated = 0;  // cushion = stored + dissipated
 };
 
 struct DropResult {

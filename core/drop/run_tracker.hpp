@@ -22,7 +22,9 @@ struct PadSummary {
   double max_crush = 0;
   std::optional<double> stop_time;
   bool bottomed = false;
-  double energy = 0;  // work the node did on the pad
+  double energy = 0;      // work the node did on the pad
+  double stored = 0;      // of it, elastic energy the pad still holds at the end
+  double dissipated = 0;  // energy - stored: crushed away (never negative for a sound law)
 };
 
 struct MemberPeaks {
