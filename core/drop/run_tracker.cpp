@@ -99,6 +99,14 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
     peak(nodes_[i], ym[eq], ydm[n1 + eq]);
     peak(nodes_[i], w, a);
   }
+  // The pads' largest crush inside the step, on massed nodes (the state does not change inside a
+  // step: events are at step ends). Massless nodes' crush is sampled at step ends only.
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    const int eq = p_.pad_equation(static_cast<int>(i));
+    if (eq >= n1) continue;
+    const CushionPad& pad = p_.pads()[i];
+    pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(ym[eq]), pad.crush(vertex(y0[eq], ym[eq], y1[eq]))});
+  }
 }
 
 void RunTracker::on_event(const PadEvent& e) {

@@ -50,8 +50,8 @@ class RunTracker {
   /// Full sample at the state (y, y'): peaks of output nodes, pads and members; with `row`, the
   /// history row's values are appended to it (history_columns order after t).
   void sample(const double* y, const double* ydot, std::vector<double>* row);
-  /// Peaks of the massed output nodes inside a step, from their values at its start (0), middle
-  /// (m) and end (1).
+  /// Peaks of the massed output nodes, and the largest crush of pads on massed nodes, inside a
+  /// step, from their values at its start (0), middle (m) and end (1).
   void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
                      const double* yd1);
   void on_event(const PadEvent& e);
