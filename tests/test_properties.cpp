@@ -163,11 +163,13 @@ TEST(Properties, InvariantsHoldOnRandomModels) {
 //   66   wheel pad's max crush differed by 1.5e-5 between integrators: the largest crush was
 //        sampled at step ends only (now also inside steps, as the nodes' peaks are).
 TEST(Properties, Seed66MaxCrushIsFoundInsideSteps) { EXPECT_TRUE(check_seed(66).empty()); }
+//   1240 erk and bdf disagreed on pad 1 (unload 0.032835 against 0.031950 s, peak 18.2 against
+//        16.1 g): erk restarted after events with its last step size, and after the pad bottomed
+//        that put the unload 0.9 ms late; it now starts with ARKODE's own estimate.
+TEST(Properties, Seed1240ErkAgreesAfterBottoming) { EXPECT_TRUE(check_seed(1240).empty()); }
 // Open (issue 20), run with --gtest_also_run_disabled_tests:
-//   1240 erk and bdf disagree on pad 1: stop 0.032835 against 0.031950 s, peak 18.2 against 16.1 g.
 //   energy balance between 1e-6 and 2e-6 (the target is 1e-7): 1132, 1148, 1223, 1251, 1334,
 //        1412, 1453, 1495, 1817, 1896, 1985 (seeds up to 2200).
-TEST(Properties, DISABLED_Seed1240IntegratorsAgree) { EXPECT_TRUE(check_seed(1240).empty()); }
 TEST(Properties, DISABLED_Seed1132EnergyBalance) { EXPECT_TRUE(check_seed(1132).empty()); }
 
 }  // namespace

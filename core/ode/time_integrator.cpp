@@ -279,15 +279,12 @@ void TimeIntegrator::reinit(double t, const Vector& y) {
     impl_->check(CVodeReInit(impl_->mem, t, impl_->y), "CVodeReInit");
     impl_->check(CVodeSetStopTime(impl_->mem, impl_->t_stop), "CVodeSetStopTime");
   } else {
-    realtype h_last = 0;
-    impl_->check(ERKStepGetLastStep(impl_->mem, &h_last), "ERKStepGetLastStep");
     impl_->check(ERKStepReInit(impl_->mem, Impl::rhs, t, impl_->y), "ERKStepReInit");
     impl_->check(ERKStepSetStopTime(impl_->mem, impl_->t_stop), "ERKStepSetStopTime");
-    // A one-step method needs no start-up: go on with the step size it had (its controller
-    // shrinks it if the event asks for that) instead of ARKODE's first-step estimate, which
-    // costs about 5 steps per restart (2,132 against 1,812 steps on the run above).
-    if (impl_->options.method == Integrator::erk && h_last > 0)
-      impl_->check(ERKStepSetInitStep(impl_->mem, h_last), "ERKStepSetInitStep");
+    // ARKODE's own first-step estimate after every restart. Going on with the last step size
+    // saved about 5 steps a restart, but it was wrong: after a pad bottomed, erk at rtol 1e-8
+    // put the next unload 0.9 ms late (random model seed 1240 of test_properties; erk at 1e-12
+    // and bdf agree to 3e-9 s without it).
   }
   if (!impl_->cvode && impl_->options.method == Integrator::rk4)
     impl_->check(ERKStepSetFixedStep(impl_->mem, *impl_->options.h), "ERKStepSetFixedStep");
