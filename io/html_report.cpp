@@ -66,6 +66,11 @@ std::vector<std::string> report_warnings(const RunFolder& run, const ReportOptio
   if (!r.complete) w.push_back("The run did not complete: " + r.failure + ".");
   for (const PadSummary& p : r.pads)
     if (p.bottomed) w.push_back("The pad on node " + std::to_string(p.node_id) + " bottomed (crushed to its densification strain).");
+  if (run.has_ledger)
+    for (const PadSummary& p : r.pads)
+      if (p.dissipated < -o.energy_warning * std::max(r.energy.initial, std::abs(r.energy.external_work)))
+        w.push_back("The pad on node " + std::to_string(p.node_id) + " gave out " + num(-p.dissipated, 3) +
+                    " more energy than it stored: its law put energy into the structure.");
   if (r.energy.balance_error > o.energy_warning)
     w.push_back("The energy balance error is " + num(r.energy.balance_error, 3) + ", above " + num(o.energy_warning, 3) +
                 ": tighten analysis.rtol.");
@@ -183,6 +188,9 @@ std::string html_report(const RunFolder& run, const std::vector<ReportPlot>& plo
               {"&minus; work done on the cushions", num(e.cushion, 6)},
               {"&minus; energy dissipated by damping", num(e.damping, 6)},
               {"relative balance error", num(e.balance_error, 3)}});
+  if (run.has_ledger)
+    h << "<p>Of the work done on the cushions, " << num(e.cushion_dissipated, 6) << " was crushed away and "
+      << num(e.cushion_stored, 6) << " is still stored elastically in the pads.</p>\n";
 
   if (!run.events.empty()) {
     std::map<std::string, int> kinds;

@@ -151,6 +151,10 @@ void read_summary(RunFolder& r) {
     if (stop.is_number()) ps.stop_time = stop.get<double>();
     ps.bottomed = get(p, "bottomed", where).is_boolean() && p["bottomed"].get<bool>();
     ps.energy = number(p, "energy", where);
+    if (p.contains("dissipated")) {
+      ps.stored = number(p, "stored", where);
+      ps.dissipated = number(p, "dissipated", where);
+    }
     d.pads.push_back(ps);
   }
   const json& members = get(s, "members", "");
@@ -166,6 +170,11 @@ void read_summary(RunFolder& r) {
   d.energy = {number(e, "initial", "energy."),  number(e, "kinetic", "energy."), number(e, "strain", "energy."),
               number(e, "external_work", "energy."), number(e, "cushion", "energy."), number(e, "damping", "energy."),
               number(e, "balance_error", "energy.")};
+  if (e.contains("cushion_dissipated")) {
+    r.has_ledger = true;
+    d.energy.cushion_stored = number(e, "cushion_stored", "energy.");
+    d.energy.cushion_dissipated = number(e, "cushion_dissipated", "energy.");
+  }
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ struct RunFolder {
   int dofs_active = 0, dofs_mass = 0, dofs_condensed = 0;
   std::size_t model_nodes = 0, model_members = 0, model_masses = 0, model_cushions = 0;
   double impact_velocity = 0, t_end = 0, rtol = 0;
+  bool has_ledger = false;  // the pads' energy split into stored and dissipated (older runs lack it)
   DropResult result;
 
   /// Column index of `name` in history.csv, or -1.

@@ -121,6 +121,24 @@ TEST(Report, WarnsOfIncompleteRunsBottomingEnergyAndTheLimit) {
   EXPECT_EQ(w[3], "Node 7 reaches 31 g, above the limit of 20 g.");  // node 1 (12 g) is below it
 }
 
+TEST(Report, WarnsOfAPadThatGaveOutEnergy) {
+  // A pad can only take energy out (its dissipated part is never negative beyond the
+  // integration's error): one that gave out 0.5 % of the impact energy is a fault to show.
+  ReportOptions o;
+  RunFolder r = finished_run();
+  r.has_ledger = true;
+  r.result.energy.initial = 1000;
+  r.result.pads[0].stored = 0.1;
+  r.result.pads[0].dissipated = -1e-7;  // integration error: no warning
+  EXPECT_TRUE(report_warnings(r, o).empty());
+  r.result.pads[0].dissipated = -5;
+  const std::vector<std::string> w = report_warnings(r, o);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "The pad on node 7 gave out 5 more energy than it stored: its law put energy into the structure.");
+  r.has_ledger = false;  // a run folder written before the ledger existed
+  EXPECT_TRUE(report_warnings(r, o).empty());
+}
+
 TEST(Report, EscapesTextAndEmbedsOnlyTheSvgElement) {
   RunFolder r = finished_run();
   r.name = "<script>alert(1)</script>";
