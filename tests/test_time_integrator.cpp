@@ -15,9 +15,23 @@
 namespace dropgrid {
 namespace {
 
+// What the test systems share: no roots, and the gamma of the last Newton set-up.
+class TestSystem : public OdeSystem {
+ public:
+  int root_count() const override { return 0; }
+  void roots(double, const double*, double*) override {}
+  bool newton_setup(double gamma) override {
+    gamma_ = gamma;
+    return true;
+  }
+
+ protected:
+  double gamma_ = 0;
+};
+
 // y' = -y with exact Newton solves of (I + gamma) x = b. Failures are injected at the first call
 // after t_fail (once, or on every call).
-class Decay final : public OdeSystem {
+class Decay final : public TestSystem {
  public:
   enum class Fail { none, rhs_recoverable, rhs_fatal, newton_recoverable, newton_fatal, rhs_always_recoverable };
   Fail fail = Fail::none;
@@ -38,12 +52,6 @@ class Decay final : public OdeSystem {
     if (t > t_fail && fail == Fail::rhs_fatal) throw std::runtime_error("broken right-hand side");
     ydot[0] = -y[0];
   }
-  int root_count() const override { return 0; }
-  void roots(double, const double*, double*) override {}
-  bool newton_setup(double gamma) override {
-    gamma_ = gamma;
-    return true;
-  }
   void newton_solve(const double* b, double* x) override {
     if (t_last > t_fail && failures == 0 && fail == Fail::newton_recoverable) {
       ++failures;
@@ -52,9 +60,6 @@ class Decay final : public OdeSystem {
     if (t_last > t_fail && fail == Fail::newton_fatal) throw std::runtime_error("broken Newton solve");
     x[0] = b[0] / (1 + gamma_);
   }
-
- private:
-  double gamma_ = 0;
 };
 
 // Integrates to t = 1; returns y(1).
@@ -160,7 +165,7 @@ TEST(TimeIntegrator, SundialsFailuresNameTheCallAndTheFlag) {
 }
 
 // y'' = -omega² y, y(0) = 1, y'(0) = 0: y = cos(omega t). Newton systems solved exactly.
-class Oscillator final : public OdeSystem {
+class Oscillator final : public TestSystem {
  public:
   static constexpr double kOmega = 2 * 3.141592653589793;
   int size() const override { return 2; }
@@ -168,21 +173,12 @@ class Oscillator final : public OdeSystem {
     ydot[0] = y[1];
     ydot[1] = -kOmega * kOmega * y[0];
   }
-  int root_count() const override { return 0; }
-  void roots(double, const double*, double*) override {}
-  bool newton_setup(double gamma) override {
-    gamma_ = gamma;
-    return true;
-  }
   void newton_solve(const double* b, double* x) override {
     // (I - gamma J) x = b, J = [0 1; -w² 0]: [1, -g; g w², 1] x = b.
     const double g = gamma_, w2 = kOmega * kOmega, det = 1 + g * g * w2;
     x[0] = (b[0] + g * b[1]) / det;
     x[1] = (b[1] - g * w2 * b[0]) / det;
   }
-
- private:
-  double gamma_ = 0;
 };
 
 // |y(1) - cos(omega)| with fixed steps h (t = 1 is a whole number of steps).

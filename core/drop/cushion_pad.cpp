@@ -238,19 +238,4 @@ CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v
   return std::make_pair(from, state_);
 }
 
-const char* pad_root_name(PadRoot r) {
-  switch (r) {
-    case PadRoot::none: return "none";
-    case PadRoot::contact: return "contact";
-    case PadRoot::stop: return "stop";
-    case PadRoot::bottoming: return "bottoming";
-    case PadRoot::yield: return "yield";
-    case PadRoot::separation: return "separation";
-    case PadRoot::elastic_stop: return "elastic_stop";
-    case PadRoot::unload: return "unload";
-    case PadRoot::envelope_break: return "envelope_break";
-  }
-  return "?";
-}
-
 }  // namespace dropgrid

@@ -54,7 +54,6 @@ enum class PadRoot {
   unload,          // elastic_plastic: the node turns up on the envelope
   envelope_break,  // the envelope's slope changes (kept to the line when steeper, or a massless refactor)
 };
-const char* pad_root_name(PadRoot r);
 
 /// Envelope force as a function of compression: a plateau (constant, optionally stiffening with
 /// slope `bottom_slope` beyond `stroke`) or area x curve(delta / thickness), piecewise linear with

@@ -219,12 +219,13 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   // (a rigid translation), so their state is decided like a massed node's. A pad touching a node
   // at rest decides by the node's acceleration with every pad free.
   Vector free_accel;
-  for (std::size_t p = 0; p < pads_.size(); ++p)
-    if (model.drop.velocity == 0 && pads_[p].gap() == 0 && free_accel.size() == 0) {
-      Vector ydot(size());
-      rhs(0.0, y.data(), ydot.data());
-      free_accel = kinematics(y.data(), ydot.data()).a;
-    }
+  const bool touching_at_rest =
+      model.drop.velocity == 0 && std::any_of(pads_.begin(), pads_.end(), [](const CushionPad& p) { return p.gap() == 0; });
+  if (touching_at_rest) {
+    Vector ydot(size());
+    rhs(0.0, y.data(), ydot.data());
+    free_accel = kinematics(y.data(), ydot.data()).a;
+  }
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
     const double v = dofs.dof(eq).dof == Dof::w ? model.drop.velocity : 0.0;

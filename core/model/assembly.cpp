@@ -83,9 +83,9 @@ void column_rows(const EquationTable& t, const Incidence& inc, int j, std::vecto
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
 }
 
-// Lower-triangular pattern from element connectivity (values zero).
-SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
-  std::vector<int> counts(static_cast<std::size_t>(n) + 1, 0);
+// f(j, rows) for every column j with its sorted rows (column_rows), columns in parallel.
+template <typename F>
+void for_each_column(const EquationTable& t, const Incidence& inc, int n, F&& f) {
   ExceptionCarrier errors;
 #pragma omp parallel if (n > kParallelThreshold)
   {
@@ -94,29 +94,25 @@ SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
     for (int j = 0; j < n; ++j) {
       errors.run([&] {
         column_rows(t, inc, j, rows);
-        counts[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size());
+        f(j, rows);
       });
     }
   }
   errors.rethrow();
+}
+
+// Lower-triangular pattern from element connectivity (values zero).
+SparseMatrix pattern(const EquationTable& t, const Incidence& inc, int n) {
+  std::vector<int> counts(static_cast<std::size_t>(n) + 1, 0);
+  for_each_column(t, inc, n, [&](int j, const std::vector<int>& rows) { counts[static_cast<std::size_t>(j) + 1] = static_cast<int>(rows.size()); });
   for (int j = 0; j < n; ++j) counts[static_cast<std::size_t>(j) + 1] += counts[static_cast<std::size_t>(j)];
   SparseMatrix a(n, n);
   a.resizeNonZeros(counts.back());
   std::copy(counts.begin(), counts.end(), a.outerIndexPtr());
   int* inner = a.innerIndexPtr();
   double* values = a.valuePtr();
-#pragma omp parallel if (n > kParallelThreshold)
-  {
-    std::vector<int> rows;
-#pragma omp for schedule(static)
-    for (int j = 0; j < n; ++j) {
-      errors.run([&] {
-        column_rows(t, inc, j, rows);
-        std::copy(rows.begin(), rows.end(), inner + counts[static_cast<std::size_t>(j)]);
-      });
-    }
-  }
-  errors.rethrow();
+  for_each_column(t, inc, n,
+                  [&](int j, const std::vector<int>& rows) { std::copy(rows.begin(), rows.end(), inner + counts[static_cast<std::size_t>(j)]); });
   std::fill(values, values + counts.back(), 0.0);
   return a;
 }
