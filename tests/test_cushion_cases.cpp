@@ -1,5 +1,6 @@
-// The cushion-law reproducers of tests/cases/cushion-laws/ (issue 20). case_131's values come
-// from an independent implementation of the contract (its README); the bottoming pads of
+// The cushion-law reproducers of tests/cases/cushion-laws/ (issue 20). The values of case_104,
+// case_131 and case_152 come from an independent implementation of the contract (its README;
+// it agrees with itself under two integrators to 1e-9); the bottoming pads of
 // ep_rebottomed_pad_pushes_forever are checked against the physics: a pad takes energy out and
 // never pushes a node that rises off its envelope.
 #include <gtest/gtest.h>
@@ -57,6 +58,65 @@ TEST(CushionCases, Case131UnloadsFromTheSteepEnvelopeWithoutChatter) {
   ASSERT_TRUE(p21.stop_time);
   EXPECT_NEAR(*p21.stop_time, 0.0383473, 1e-7);
   EXPECT_NEAR(p21.max_crush, 2.262839, 1e-6 * 2.262839);
+  EXPECT_LT(r.result.energy.balance_error, 1e-8);
+}
+
+std::vector<PadEvent> events_of(const CaseRun& r, int node) {
+  std::vector<PadEvent> out;
+  for (const PadEvent& e : r.events)
+    if (e.node_id == node) out.push_back(e);
+  return out;
+}
+
+TEST(CushionCases, Case104PadsOnMasslessNodesAreResolvedTogether) {
+  // Independent values (README): pad 6 (elastic_plastic, massless node) is in contact at t = 0
+  // but lifts off at once, because the massless nodes jump up when the crush force of pad 30
+  // (report, massless node) starts; it touches again at 9.04e-5 s. Stops 0.0380675 s (pad 6),
+  // 0.0594069 s (30), 0.0459005 s (26); max crush 2.636271, 3.814142, 3.755960. Quoted to 6-7
+  // digits; tolerances 1e-7 s and 1e-6 relative, as for case_131 (bdf at rtol 1e-8 is good to
+  // about 1e-7 here: erk at 1e-11 gives the same digits).
+  const CaseRun r = run_case("case_104.yaml");
+  ASSERT_TRUE(r.result.complete) << r.result.failure;
+  const std::vector<PadEvent> of6 = events_of(r, 6);
+  ASSERT_GE(of6.size(), 3u);
+  EXPECT_EQ(of6[0].t, 0.0);
+  EXPECT_EQ(of6[0].to, PadState::elastic);
+  EXPECT_EQ(of6[1].t, 0.0);
+  EXPECT_EQ(of6[1].to, PadState::free) << "pad 6 lifts off at t = 0";
+  EXPECT_EQ(of6[2].from, PadState::free);
+  EXPECT_NEAR(of6[2].t, 9.04e-5, 0.005e-5);  // quoted to 3 digits
+  const double stop[] = {0.0380675, 0.0594069, 0.0459005}, crush[] = {2.636271, 3.814142, 3.755960};
+  const int nodes[] = {6, 30, 26};
+  for (int i = 0; i < 3; ++i) {
+    const PadSummary& p = pad(r.result, nodes[i]);
+    ASSERT_TRUE(p.stop_time) << "pad " << nodes[i];
+    EXPECT_NEAR(*p.stop_time, stop[i], 1e-7) << "pad " << nodes[i];
+    EXPECT_NEAR(p.max_crush, crush[i], 1e-6 * crush[i]) << "pad " << nodes[i];
+  }
+  // Pad 6 unloads from beyond its stroke along a line that is its envelope there: no going back
+  // and forth between bottomed and unloaded (it did, near 0.038 s).
+  for (std::size_t i = 1; i < of6.size(); ++i)
+    EXPECT_FALSE(of6[i - 1].to == PadState::unloaded && of6[i].to == PadState::bottomed) << "at " << of6[i].t;
+  EXPECT_LT(r.result.energy.balance_error, 1e-8);
+}
+
+TEST(CushionCases, Case152ReportPadOnAMasslessNodeWaitsForItsNode) {
+  // Independent values (README): pad 1 (report, massless node 1 with an upward load) does not
+  // act at t = 0: at 0+ the node jumps up off its pad (load / spring = 13.57 / 11369 in), and
+  // the pad waits until the node comes down at 2.3187e-5 s; both pads stop at 0.0080170 s, max
+  // crush 0.173715 (pad 1) and 0.209206 (pad 3). Times as in case_104; the crushes are quoted
+  // to the sixth decimal: half a unit of it (5e-7) plus 1e-7 for the integration.
+  const CaseRun r = run_case("case_152.yaml");
+  ASSERT_TRUE(r.result.complete) << r.result.failure;
+  const std::vector<PadEvent> of1 = events_of(r, 1);
+  ASSERT_GE(of1.size(), 1u);
+  EXPECT_EQ(of1[0].from, PadState::free);
+  EXPECT_EQ(of1[0].to, PadState::crushing);
+  EXPECT_NEAR(of1[0].t, 2.3187e-5, 0.0001e-5);
+  EXPECT_NEAR(*pad(r.result, 1).stop_time, 0.0080170, 1e-7);
+  EXPECT_NEAR(*pad(r.result, 3).stop_time, 0.0080170, 1e-7);
+  EXPECT_NEAR(pad(r.result, 1).max_crush, 0.173715, 6e-7);
+  EXPECT_NEAR(pad(r.result, 3).max_crush, 0.209206, 6e-7);
   EXPECT_LT(r.result.energy.balance_error, 1e-8);
 }
 

@@ -261,24 +261,24 @@ TEST(NewtonSystems, DropsAgreeWithEitherSolver) {
   // against its stiffest mode (gamma² lambda ~ 1e-3), so `auto` needs no factorization at all.
   // Its peaks must be those of `direct` to 1e-5: the runs take different steps, and peaks are
   // sampled on them (parabola through three points per step; 1.2e-5 was the largest difference
-  // measured on the 100 x 100 grid).
+  // measured on the 100 x 100 grid, 2.5e-5 here since the energy states are kept to rtol / 10).
   const BothSolvers r = run_both(1.0, 1e-8);
   EXPECT_EQ(r.automatic.stats.newton_setups, 0);
   for (std::size_t i = 0; i < std::min(r.direct.nodes.size(), r.automatic.nodes.size()); ++i) {
     const NodePeaks& d = r.direct.nodes[i];
     const NodePeaks& a = r.automatic.nodes[i];
-    EXPECT_NEAR(a.peak_accel_g, d.peak_accel_g, 1e-5 * (std::abs(d.peak_accel_g) + std::abs(d.min_accel_g)));
+    EXPECT_NEAR(a.peak_accel_g, d.peak_accel_g, 4e-5 * (std::abs(d.peak_accel_g) + std::abs(d.min_accel_g)));
     EXPECT_NEAR(a.min_w, d.min_w, 1e-6 * std::abs(d.min_w));
   }
 }
 
 TEST(NewtonSystems, StiffGridUsesBothSolvers) {
-  // 1e4 times the rigidities (a 73 kHz checkerboard mode) at rtol 1e-4: bdf steps over the
+  // 1e4 times the rigidities (a 73 kHz checkerboard mode) at rtol 3e-4: bdf steps over the
   // stiff modes at times, gamma² lambda grows past what CG accepts, and `auto` must factor
   // there while it still uses CG on the small steps after impact and events. The displacements
-  // (smooth, unlike the ringing accelerations) must agree with `direct` to 1e-2, a hundred times
-  // rtol for the accumulated error of two different step sequences.
-  const BothSolvers r = run_both(1e4, 1e-4);
+  // (smooth, unlike the ringing accelerations) must agree with `direct` to 1e-2, thirty times rtol
+  // for the accumulated error of two different step sequences.
+  const BothSolvers r = run_both(1e4, 3e-4);
   EXPECT_GT(r.automatic.stats.newton_setups, 0);
   for (std::size_t i = 0; i < std::min(r.direct.nodes.size(), r.automatic.nodes.size()); ++i)
     EXPECT_NEAR(r.automatic.nodes[i].min_w, r.direct.nodes[i].min_w, 1e-2 * std::abs(r.direct.nodes[i].min_w));

@@ -3,6 +3,8 @@
 // at every history row and event against the contract, not against dropgrid's own numbers:
 //   - a pad only pushes (F >= 0) and never above its envelope F_env(delta), evaluated here from
 //     the model's data independently of CushionPad;
+//   - the massless DOFs are in equilibrium with the pads' written forces (K u - f = 0 on them,
+//     from the assembled K), which pads on massless nodes make a test of their resolver;
 //   - the energy balance closes; no pad gives out more than it stored (dissipated >= 0);
 //   - no pad changes state twice within 1e-9 s;
 //   - the three integrators agree on stop times, max crush and peak accelerations.
@@ -22,6 +24,8 @@
 #include <vector>
 
 #include "core/drop/drop_simulation.hpp"
+#include "core/model/assembly.hpp"
+#include "io/model_writer.hpp"
 #include "tests/property/random_model.hpp"
 
 namespace dropgrid {
@@ -73,6 +77,35 @@ Outcome run_checked(const Model& m, Integrator integrator) {
                                std::to_string(env) + " at t = " + std::to_string(t));
     }
   };
+  // The massless equilibrium with the pads' current forces, row by row: (K u - f) vanishes on
+  // every massless DOF, with K the assembled stiffness and f the loads and the written pad forces
+  // (massless nodes carry no gravity). Tolerance: 1e-9 of the largest term, rounding of the
+  // solves on these small models.
+  const SparseMatrix k = symmetric_from_lower(s.stiffness_lower());
+  const int n1 = s.n_massed();
+  obs.snapshot_every = 1;
+  bool out_of_equilibrium = false;
+  obs.snapshot = [&](const Snapshot& snap) {
+    if (out_of_equilibrium) return;  // the first row says it
+    Vector f = s.loads();
+    for (std::size_t i = 0; i < model.cushions.size(); ++i) f(p.pad_equation(static_cast<int>(i))) += snap.pad_force[i];
+    const Vector& u = snap.kinematics.u;
+    const Vector r = k * u - f;
+    // Row scale: the sizes of the terms that cancel, sum_j |K_ij u_j| + |f_i|, with a floor of
+    // 1e-9 of the largest row's (a row whose terms are all ~0 is in equilibrium to rounding).
+    const Vector terms = k.cwiseAbs() * u.cwiseAbs() + f.cwiseAbs();
+    const double floor = 1e-9 * terms.maxCoeff() + 1e-300;
+    for (int i = n1; i < r.size(); ++i)
+      if (std::abs(r(i)) > 1e-8 * std::max(terms(i), floor)) {
+        const double scale = std::max(terms(i), floor);
+        char rel[32];
+        std::snprintf(rel, sizeof rel, "%.3g", r(i) / scale);
+        out.problems.push_back("massless DOF " + std::to_string(i) + " out of equilibrium by " + rel +
+                               " (relative) at t = " + std::to_string(snap.t));
+        out_of_equilibrium = true;
+        break;
+      }
+  };
   out.result = simulate(p, obs);
   const DropResult& r = out.result;
   if (!r.complete) out.problems.push_back("incomplete: " + r.failure);
@@ -98,6 +131,9 @@ Outcome run_checked(const Model& m, Integrator integrator) {
 // Runs one seed; returns what is wrong (empty: every invariant holds).
 std::vector<std::string> check_seed(std::uint64_t seed) {
   const Model m = testing::RandomModel(seed).build();
+  // DROPGRID_PROPERTY_DUMP=DIR writes each seed's model there as seed_N.yaml (to rerun by hand).
+  if (const char* dir = std::getenv("DROPGRID_PROPERTY_DUMP"))
+    write_model_file(std::string(dir) + "/seed_" + std::to_string(seed) + ".yaml", m, "random model, seed " + std::to_string(seed));
   std::vector<std::string> problems;
   std::vector<Outcome> runs;
   for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk}) {

@@ -34,21 +34,35 @@ double CrushForce::operator()(double delta) const {
   return area * (s0 + (s1 - s0) * (strain - e0) / (e1 - e0));
 }
 
+namespace {
+// A compression within this (relative) distance below a break of the envelope counts as past it:
+// a root located on a break lands there only to rounding, and on the envelope a pad only loads,
+// so the piece beyond is the one that follows.
+constexpr double kBreakSnap = 1e-12;
+bool past(double delta, double b) { return delta >= b - kBreakSnap * std::abs(b); }
+}  // namespace
+
 double CrushForce::slope(double delta) const {
-  if (curve.empty()) return bottom_slope > 0 && delta >= stroke ? bottom_slope : 0.0;
-  const double strain = std::max(0.0, delta / thickness);
-  std::size_t k = 1;
-  while (k + 1 < curve.size() && strain >= curve[k].first) ++k;
-  const auto [e0, s0] = curve[k - 1];
-  const auto [e1, s1] = curve[k];
+  if (curve.empty()) return bottom_slope > 0 && past(delta, stroke) ? bottom_slope : 0.0;
+  const auto k = static_cast<std::size_t>(segment(delta));
+  const auto [e0, s0] = curve[k];
+  const auto [e1, s1] = curve[k + 1];
   return area / thickness * (s1 - s0) / (e1 - e0);
 }
 
 double CrushForce::next_break(double delta) const {
-  if (curve.empty()) return bottom_slope > 0 && delta < stroke ? stroke : kInf;
+  if (curve.empty()) return bottom_slope > 0 && !past(delta, stroke) ? stroke : kInf;
   for (std::size_t k = 1; k + 1 < curve.size(); ++k)
-    if (curve[k].first * thickness > delta) return curve[k].first * thickness;
+    if (!past(delta, curve[k].first * thickness)) return curve[k].first * thickness;
   return kInf;
+}
+
+int CrushForce::segment(double delta) const {
+  if (curve.empty()) return bottom_slope > 0 && past(delta, stroke) ? 1 : 0;
+  int k = 0;
+  while (static_cast<std::size_t>(k) + 2 < curve.size() && past(delta, curve[static_cast<std::size_t>(k) + 1].first * thickness))
+    ++k;
+  return k;
 }
 
 CushionPad::CushionPad(const Model& model, int index) {
@@ -101,7 +115,7 @@ double CushionPad::force(double delta) const {
 }
 
 double CushionPad::tangent(double delta) const {
-  if (on_envelope()) return law_ == CushionLaw::report ? 0.0 : envelope_.slope(delta);
+  if (on_envelope()) return envelope_.slope(delta);
   if (on_elastic_line()) return ke_;
   return 0.0;
 }
@@ -109,10 +123,92 @@ double CushionPad::tangent(double delta) const {
 std::pair<double, double> CushionPad::affine(double delta) const {
   if (on_elastic_line()) return {-ke_ * c_, ke_};
   if (on_envelope()) {
-    const double slope = law_ == CushionLaw::report ? 0.0 : envelope_.slope(delta);
+    const double slope = envelope_.slope(delta);
     return {envelope_(delta) - slope * delta, slope};
   }
   return {0.0, 0.0};
+}
+
+LawPiece CushionPad::jump_piece(double delta0, double delta) const {
+  auto envelope_piece = [&] {
+    const double s = envelope_.slope(delta);
+    return LawPiece{envelope_(delta) - s * delta, s, 2 + envelope_.segment(delta)};
+  };
+  if (law_ == CushionLaw::report) return on_envelope() ? envelope_piece() : LawPiece{};
+  // The elastic line through (c, 0) with slope ke, capped by the envelope; where the two meet
+  // (to rounding), the one that is lower just above, and where they go on together (a line
+  // that unloaded from beyond the stroke is the envelope there) the pad's current one.
+  auto capped_line = [&](double ke, double c) {
+    if (delta <= c) return LawPiece{};
+    const double line = ke * (delta - c), env = envelope_(delta);
+    const bool meet = std::abs(line - env) <= 1e-12 * std::max(std::abs(line), std::abs(env));
+    const double slope = envelope_.slope(delta);
+    const bool on_line = meet ? slope > ke || (slope == ke && !on_envelope()) : line < env;
+    return on_line ? LawPiece{-ke * c, ke, 1} : envelope_piece();
+  };
+  if (!on_envelope()) return capped_line(ke_, c_);  // free, elastic or unloaded
+  const double f0 = envelope_(delta0);
+  if (delta >= delta0) return capped_line(ke_, delta0 - f0 / ke_);
+  const double ku = std::max(k_, envelope_.slope(delta0));
+  const double c = delta0 - f0 / ku;
+  return delta <= c ? LawPiece{} : LawPiece{-ku * c, ku, 1};
+}
+
+CushionPad::Change CushionPad::settle_after_jump(double t, double delta0, double delta, double v, double tol) {
+  const Change change = settle_jump_state(t, delta0, delta, v, tol);
+  aim(delta);
+  return change;
+}
+
+CushionPad::Change CushionPad::settle_jump_state(double t, double delta0, double delta, double v, double tol) {
+  const PadState from = state_;
+  auto changed = [&]() -> Change {
+    if (state_ == from) return std::nullopt;
+    return std::make_pair(from, state_);
+  };
+  auto mark_bottomed = [&] {
+    if (stroke_ && delta >= *stroke_) {
+      bottomed_ = true;
+      state_ = PadState::bottomed;
+    }
+  };
+  if (law_ == CushionLaw::report) {
+    if (!on_envelope()) return std::nullopt;
+    if (v >= 0) return apply(PadRoot::stop, t, delta, v);  // the jump turned the node up
+    if (!bottomed_) mark_bottomed();
+    return changed();
+  }
+  if (on_envelope()) {
+    if (delta < delta0 - tol) {  // unloading in the jump: along the new line
+      const double f0 = envelope_(delta0);
+      ke_ = std::max(k_, envelope_.slope(delta0));
+      c_ = delta0 - f0 / ke_;
+      if (!stop_time_) stop_time_ = t;
+      state_ = PadState::unloaded;
+    } else if (jump_piece(delta0, std::max(delta, delta0)).id == 1) {  // loading on, the envelope steeper
+      c_ = delta0 - envelope_(delta0) / ke_;
+      state_ = PadState::unloaded;
+    }
+  } else if (delta > delta0 + tol && jump_piece(delta0, delta).id >= 2) {  // onto the envelope in the jump
+    state_ = envelope_state();
+  }
+  if (on_envelope()) {
+    if (!bottomed_) mark_bottomed();
+    if (v > 0) {  // turned up in the jump: unload from here at once
+      const Change unload = apply(PadRoot::unload, t, delta, v);
+      (void)unload;
+    }
+    return changed();
+  }
+  // On the elastic line or free: in contact beyond c, or at c moving in.
+  const bool touching = delta > c_ + tol || (delta >= c_ - tol && v < 0);
+  if (!touching) {
+    state_ = PadState::free;
+  } else if (state_ == PadState::free) {
+    state_ = line_state();
+  }
+  if (state_ != PadState::free && v > 0 && !stop_time_) stop_time_ = t;
+  return changed();
 }
 
 bool CushionPad::softening() const {
@@ -126,7 +222,7 @@ std::array<PadRoot, CushionPad::kRootsPerPad> CushionPad::watched() const {
   const R bottoming = stroke_ && !bottomed_ ? R::bottoming : R::none;
   if (state_ == PadState::free) return {R::contact, R::none, R::none};
   if (law_ == CushionLaw::report) {
-    if (on_envelope()) return {R::stop, bottoming, R::none};
+    if (on_envelope()) return {R::stop, bottoming, track_breaks_ ? R::envelope_break : R::none};
     return {R::none, R::none, R::none};  // off: the report's pad is done
   }
   if (on_elastic_line()) return {R::yield, R::separation, stop_time_ ? R::none : R::elastic_stop};
@@ -148,12 +244,20 @@ double CushionPad::root_function(PadRoot r, double delta, double v) const {
       // branch at least as steep as k, ke = that slope) the difference is rounding, and without
       // the second term it would put a pad that is unloading straight back onto the envelope,
       // pushing while its node rises. Only the sign of -v matters.
-      return std::min(ke_ * (delta - c_) - envelope_(delta), -v);
+      // A line that goes on along the envelope (unloaded from beyond the stroke, where both have
+      // slope k) never rises above it: the margin of a few ulps keeps rounding from firing it.
+      {
+        const double env = envelope_(delta);
+        return std::min(ke_ * (delta - c_) - env - 1e-12 * std::abs(env), -v);
+      }
     case PadRoot::separation: return c_ - delta;  // F reaches 0
     case PadRoot::envelope_break: {
       // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
       // massless node every change of slope is a root.
-      const double b = envelope_.next_break(delta);
+      // The break aimed at is the one ahead when the pad came onto this piece (aim()): the
+      // next break of the current compression would jump ahead as delta passed it, and the
+      // root function would never change sign.
+      const double b = break_aim_;
       return std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_) ? delta - b : 1.0;
     }
   }
@@ -177,7 +281,6 @@ CushionPad::Change CushionPad::start(double w, double v, double a) {
   // t = 0, would never be seen rising through 0.
   if (delta < 0 || (delta == 0 && (v > 0 || (v == 0 && a >= 0)))) return std::nullopt;
   const PadState from = state_;
-  contacted_ = true;
   if (law_ == CushionLaw::report) {
     state_ = v < 0 ? PadState::crushing : PadState::off;  // at rest: not moving down, so it does nothing
     frozen_crush_ = delta;
@@ -185,6 +288,7 @@ CushionPad::Change CushionPad::start(double w, double v, double a) {
     state_ = PadState::elastic;
     settle(delta);
   }
+  aim(delta);
   return std::make_pair(from, state_);
 }
 
@@ -192,7 +296,15 @@ CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
   return apply(watched()[static_cast<std::size_t>(slot)], t, compression(w), v);
 }
 
+void CushionPad::aim(double delta) { break_aim_ = on_envelope() ? envelope_.next_break(delta) : kInf; }
+
 CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v) {
+  const Change change = transition(r, t, delta, v);
+  aim(delta);
+  return change;
+}
+
+CushionPad::Change CushionPad::transition(PadRoot r, double t, double delta, double v) {
   const PadState from = state_;
   switch (r) {
     case PadRoot::none: return std::nullopt;
@@ -201,10 +313,9 @@ CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v
         state_ = v < 0 ? PadState::crushing : PadState::off;  // a graze at v = 0 is over at once
         frozen_crush_ = delta;
       } else {
-        state_ = contacted_ ? PadState::unloaded : PadState::elastic;
+        state_ = line_state();
         settle(delta);
       }
-      contacted_ = true;
       break;
     case PadRoot::stop:
       state_ = PadState::off;
@@ -229,7 +340,7 @@ CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v
       break;
     }
     case PadRoot::envelope_break:
-      if (!(envelope_.slope(delta) > ke_)) return std::nullopt;  // a change of slope only (massless node: the caller refactors)
+      if (law_ == CushionLaw::report || !(envelope_.slope(delta) > ke_)) return std::nullopt;  // a change of slope only (massless node: the caller refactors)
       c_ = delta - envelope_(delta) / ke_;  // steeper than the elastic line: keep to the line
       state_ = PadState::unloaded;
       break;

@@ -20,7 +20,7 @@
 //
 //   law              state                slot 0        slot 1                   slot 2
 //   report           free                 contact       -                        -
-//   report           crushing, bottomed   stop          bottoming (stroke given)  -
+//   report           crushing, bottomed   stop          bottoming (stroke given)  envelope_break (massless)
 //   elastic_plastic  free                 contact       -                        -
 //   elastic_plastic  elastic, unloaded    yield         separation               elastic_stop (first)
 //   elastic_plastic  crushing, bottomed   unload        bottoming (stroke given)  envelope_break
@@ -30,6 +30,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,6 +69,15 @@ struct CrushForce {
   double slope(double delta) const;
   /// Smallest compression above delta where the slope changes (infinity if none).
   double next_break(double delta) const;
+  /// Which linear segment lies just above delta (0, 1, ...), consistent with slope().
+  int segment(double delta) const;
+};
+
+/// One linear piece of a pad's force law, F = a + s delta, and which piece it is (0: no force,
+/// 1: an elastic line, 2 + k: segment k of the envelope).
+struct LawPiece {
+  double a = 0, s = 0;
+  int id = 0;
 };
 
 class CushionPad {
@@ -99,6 +109,14 @@ class CushionPad {
   /// The force as F = A + s delta, exact on the current linear piece of the law around delta
   /// (pads on massless nodes are solved with the static equations, piece by piece).
   std::pair<double, double> affine(double delta) const;
+  /// The force law of a quasi-static jump of a massless node that starts from compression delta0
+  /// in the current state: its piece at delta. From the elastic line (or free) it is
+  /// max(0, min(ke (delta - c), F_env)); from the envelope, loading on is min(F_env, the elastic
+  /// line through the point) and unloading the line of slope max(k, envelope slope) through it.
+  /// A `report` pad pushes with its envelope while crushing, otherwise not at all. Each of these
+  /// laws is continuous and non-decreasing for an envelope that does not soften, so the static
+  /// problem of the massless DOFs with them has exactly one solution.
+  LawPiece jump_piece(double delta0, double delta) const;
   /// Makes every slope change of the envelope a root (for pads on massless nodes).
   void track_breaks(bool on) { track_breaks_ = on; }
   /// Whether the envelope ever softens (a decreasing piece).
@@ -107,6 +125,12 @@ class CushionPad {
   void roots(double w, double v, double* g) const;
 
   using Change = std::optional<std::pair<PadState, PadState>>;
+  /// Commits the state a jump from delta0 reached at delta, with node velocity v after it
+  /// (contact points are met within tol): crushing, unloading, separation, a report pad's stop.
+  /// A free `report` pad is not touched here (contact() decides).
+  Change settle_after_jump(double t, double delta0, double delta, double v, double tol);
+  /// A free pad comes into contact at time t, compression delta, node velocity v.
+  Change contact(double t, double delta, double v) { return apply(PadRoot::contact, t, delta, v); }
   /// State at t = 0 from the node's initial displacement, velocity and acceleration (the last
   /// with the pad free; it decides for a node that touches the pad at rest: moving into it, it
   /// is in contact); returns the change, if any.
@@ -125,11 +149,19 @@ class CushionPad {
  private:
   // The root function of transition r at compression delta and node velocity v (1: cannot fire).
   double root_function(PadRoot r, double delta, double v) const;
-  // Applies transition r (PadRoot::none: nothing).
+  // Applies transition r (PadRoot::none: nothing), then aims at the envelope's next break.
   Change apply(PadRoot r, double t, double delta, double v);
+  Change transition(PadRoot r, double t, double delta, double v);
+  Change settle_jump_state(double t, double delta0, double delta, double v, double tol);
+  // The break of the envelope ahead of delta that the envelope_break root watches (infinity
+  // off the envelope), fixed until the next change.
+  void aim(double delta);
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
   bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
   PadState envelope_state() const { return bottomed_ ? PadState::bottomed : PadState::crushing; }
+  // The state of a pad on its elastic line: `unloaded` once it has crushed (a permanent set or a
+  // steeper line), `elastic` before.
+  PadState line_state() const { return c_ != 0 || ke_ != k_ ? PadState::unloaded : PadState::elastic; }
   // After contact or a return to the elastic line: go on the envelope at once when the elastic
   // line would rise above it.
   void settle(double delta);
@@ -141,8 +173,9 @@ class CushionPad {
   CrushForce envelope_;
   double k_ = 0, ke_ = 0, c_ = 0;  // elastic_plastic
   PadState state_ = PadState::free;
-  bool bottomed_ = false, contacted_ = false, track_breaks_ = false;
+  bool bottomed_ = false, track_breaks_ = false;
   double frozen_crush_ = 0;
+  double break_aim_ = std::numeric_limits<double>::infinity();
   std::optional<double> stop_time_;
 };
 

@@ -47,6 +47,11 @@ DropProblem::DropProblem(StructuralSystem& system)
   }
   const bool massless_pads = !massless_pads_.empty();
   piece_.assign(pads_.size(), {0.0, 0.0});
+  factored_s_.assign(massless_pads_.size(), 0.0);
+  // Contact points are met to a few ulps of the model's size.
+  double extent = 0;
+  for (const Node& node : model.nodes) extent = std::max({extent, std::abs(node.x), std::abs(node.y)});
+  contact_tol_ = 1e-12 * std::max(extent, 1.0);
   const bool massless_loads = n2_ > 0 && f_const_.tail(n2_).cwiseAbs().maxCoeff() > 0;
   need_v2_ = n2_ > 0 && (beta_ != 0 || massless_pads || massless_loads);
 
@@ -88,30 +93,153 @@ void DropProblem::total_force(const double* q, Vector& f) const {
   }
 }
 
-void DropProblem::update_pieces(const Vector& q2) {
+void DropProblem::factor_pieces() {
   if (massless_pads_.empty()) return;
   bool changed = false, stiff = false;
-  for (int p : massless_pads_) {
-    const auto i = static_cast<std::size_t>(p);
-    const int e2 = pad_eq_[i] - n1_;
-    const auto piece = pads_[i].affine(pads_[i].compression(q2(e2)));
-    if (piece.second != piece_[i].second) changed = true;
-    if (piece.second != 0) stiff = true;
-    piece_[i] = piece;
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const double s = piece_[static_cast<std::size_t>(massless_pads_[j])].second;
+    if (s != factored_s_[j]) changed = true;
+    if (s != 0) stiff = true;
   }
   pads_stiffen_ = stiff;
   // Without pad stiffness K22' is K22 itself: its factor serves (massless_factor()).
   if (!stiff || (!changed && k22p_factor_.factorized())) return;
   SparseMatrix k = cs_->blocks().k22_lower;
-  for (int p : massless_pads_) {
-    const int e2 = pad_eq_[static_cast<std::size_t>(p)] - n1_;
-    k.coeffRef(e2, e2) += piece_[static_cast<std::size_t>(p)].second;
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    factored_s_[j] = piece_[p].second;
+    k.coeffRef(pad_eq_[p] - n1_, pad_eq_[p] - n1_) += piece_[p].second;
   }
   if (!k22p_factor_.analyzed()) k22p_factor_.analyze(k);
   if (!k22p_factor_.factorize(k).ok()) {
     pads_stiffen_ = false;  // leave a usable factor (K22's) behind for the final report
     throw SolverError("the massless DOFs with their pads are not positive definite");
   }
+}
+
+void DropProblem::pieces_at(const Vector& q2, const std::vector<double>& delta0, std::vector<int>& ids) {
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    const LawPiece piece = pads_[p].jump_piece(delta0[j], pads_[p].compression(q2(pad_eq_[p] - n1_)));
+    piece_[p] = {piece.a, piece.s};
+    ids[j] = piece.id;
+  }
+}
+
+bool DropProblem::on_pieces(const Vector& q2, const std::vector<double>& delta0, const std::vector<int>& ids) const {
+  // Where the solution lies on the border of two pieces (to contact_tol_), both give the same
+  // force there: the one it was solved with is kept.
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    const double delta = pads_[p].compression(q2(pad_eq_[p] - n1_));
+    const LawPiece piece = pads_[p].jump_piece(delta0[j], delta);
+    if (piece.id == ids[j]) continue;
+    const auto [a, s] = piece_[p];
+    if (std::abs(a + s * delta - (piece.a + piece.s * delta)) > std::max(s, piece.s) * contact_tol_) return false;
+  }
+  return true;
+}
+
+void DropProblem::solve_pieces(const double* q, const std::vector<double>& delta0) {
+  // Semi-smooth Newton on K22 q2 = f2(q2) - K21 q with each pad's piecewise-linear law: take the
+  // pieces at the current trial, solve with them, stop when the solution lies on the same pieces.
+  std::vector<std::vector<int>> seen;
+  std::vector<int> ids(massless_pads_.size());
+  const Vector start = q2_;
+  pieces_at(start, delta0, ids);
+  for (;;) {
+    seen.push_back(ids);
+    factor_pieces();
+    total_force(q, f_);
+    massless(q, nullptr, f_, false);
+    if (on_pieces(q2_, delta0, ids)) return;  // q2_ was solved with the pieces in piece_
+    pieces_at(q2_, delta0, ids);
+    if (std::find(seen.begin(), seen.end(), ids) != seen.end()) break;  // a cycle: restricted steps
+  }
+  // Newton can cycle where it steps over a piece (from no force past a short elastic line onto
+  // the envelope and back). Restricted steps cannot: from a point x on its pieces, the solution
+  // x' of those pieces is approached only up to the first border any pad meets on the way, where
+  // that pad takes the next piece. The problem is linear on the way, so its residual falls by
+  // the fraction of the step taken: it never comes back, and the pieces are finite.
+  Vector x = start;
+  pieces_at(x, delta0, ids);
+  const std::size_t max_steps = 64 * massless_pads_.size() + 64;
+  for (std::size_t step = 0; step < max_steps; ++step) {
+    factor_pieces();
+    total_force(q, f_);
+    massless(q, nullptr, f_, false);
+    if (on_pieces(q2_, delta0, ids)) return;
+    const Vector d = q2_ - x;
+    // The first border on x + alpha d, alpha in (0, 1], by bisection on each pad's piece id.
+    double alpha = 1;
+    for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+      const auto p = static_cast<std::size_t>(massless_pads_[j]);
+      const int e2 = pad_eq_[p] - n1_;
+      auto id_at = [&](double a) { return pads_[p].jump_piece(delta0[j], pads_[p].compression(x(e2) + a * d(e2))).id; };
+      if (id_at(alpha) == ids[j]) continue;
+      double lo = 0, hi = alpha;
+      for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) ((id_at(0.5 * (lo + hi)) == ids[j]) ? lo : hi) = 0.5 * (lo + hi);
+      alpha = hi;
+    }
+    x += alpha * d;
+    pieces_at(x, delta0, ids);
+  }
+  std::string names;
+  for (int p : massless_pads_) names += (names.empty() ? "" : ", ") + std::to_string(pads_[static_cast<std::size_t>(p)].node_id());
+  throw SolverError("the pads on massless nodes " + names + " find no consistent state together; give these nodes mass");
+}
+
+void DropProblem::resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
+                                   std::vector<PadEvent>& events) {
+  if (massless_pads_.empty()) return;
+  std::vector<double> delta0(massless_pads_.size());
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    delta0[j] = pads_[p].compression(q2_from(pad_eq_[p] - n1_));
+  }
+  q2_ = q2_from;
+  // Each round commits only forward changes of a state machine (contact, crushing, unloading,
+  // separation, stop), so the rounds end; the bound guards against a law that would not.
+  const std::size_t max_rounds = 4 * massless_pads_.size() + 4;
+  for (std::size_t round = 0;; ++round) {
+    if (round == max_rounds)
+      throw SolverError("the pads on massless nodes find no consistent state at t = " + std::to_string(t));
+    solve_pieces(q, delta0);
+    total_force(q, f_);
+    massless(q, v, f_, true);
+    bool law_changed = false;
+    for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+      const auto p = static_cast<std::size_t>(massless_pads_[j]);
+      CushionPad& pad = pads_[p];
+      const int e2 = pad_eq_[p] - n1_;
+      const double delta = pad.compression(q2_(e2));
+      const double vn = v2_(e2);
+      CushionPad::Change change;
+      if (pad.state() == PadState::free && pad.law() == CushionLaw::report) {
+        // A node on its pad (or pushed into it by the jump) that moves into it: contact. At rest
+        // the acceleration decides, as for a massed node.
+        const bool into = vn < 0 || (vn == 0 && a2 && (*a2)(e2) < 0);
+        if (delta > contact_tol_ || (delta >= -contact_tol_ && into)) change = pad.contact(t, delta, vn);
+      } else {
+        const double moving = vn != 0 || !a2 ? vn : (*a2)(e2);
+        change = pad.settle_after_jump(t, delta0[j], delta, moving, contact_tol_);
+      }
+      if (change) {
+        events.push_back({t, pad.node_id(), change->first, change->second});
+        law_changed = true;
+      }
+      delta0[j] = delta;
+    }
+    if (!law_changed) break;
+  }
+  // The pieces the integration goes on with: each committed state's own piece where it stands.
+  for (int p : massless_pads_) {
+    const auto i = static_cast<std::size_t>(p);
+    piece_[i] = pads_[i].affine(pads_[i].compression(q2_(pad_eq_[i] - n1_)));
+  }
+  factor_pieces();
+  total_force(q, f_);
+  massless(q, v, f_, true);
 }
 
 BlockCholesky& DropProblem::massless_factor() {
@@ -125,7 +253,7 @@ void DropProblem::massless(const double* q, const double* v, const Vector& f, bo
   multiply_transposed(b.k12, q, x2_.col(0).data(), -1.0, 0.0);
   x2_.col(0) += f.tail(n2_);
   const int cols = want_v2 ? 2 : 1;
-  if (want_v2) multiply_transposed(b.k12, v, x2_.col(1).data(), -1.0, 0.0);
+  if (want_v2) multiply_transposed(b.k12, v, x2_.col(1).data(), -1.0, 0.0);  // v may be null otherwise
   massless_factor().solve(x2_.data(), x2_.data(), cols);
   q2_ = x2_.col(0);
   if (want_v2) v2_ = x2_.col(1);
@@ -215,9 +343,8 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   for (int i = 0; i < n1_; ++i)
     if (dofs.dof(i).dof == Dof::w) y(n1_ + i) = model.drop.velocity;
   initial_kinetic_ = kinetic_energy(y.data());
-  // Pads in contact at impact. Massless nodes are still at 0 and move with the drop velocity
-  // (a rigid translation), so their state is decided like a massed node's. A pad touching a node
-  // at rest decides by the node's acceleration with every pad free.
+  // Pads on massed nodes in contact at impact. A pad touching a node at rest decides by the
+  // node's acceleration with every pad free.
   Vector free_accel;
   const bool touching_at_rest =
       model.drop.velocity == 0 && std::any_of(pads_.begin(), pads_.end(), [](const CushionPad& p) { return p.gap() == 0; });
@@ -228,13 +355,17 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   }
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
+    if (eq >= n1_) continue;  // massless: the resolver decides, on the equilibrium at 0+
     const double v = dofs.dof(eq).dof == Dof::w ? model.drop.velocity : 0.0;
     const double a = free_accel.size() > 0 ? free_accel(eq) : 0.0;
     if (auto change = pads_[p].start(0.0, v, a)) events.push_back({0.0, pads_[p].node_id(), change->first, change->second});
   }
-  // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0.
+  // Massless DOFs jump at 0+ to the equilibrium under their forces, ramped from 0 (so the work
+  // is 1/2 F+ dw); the states of the pads on them are chosen together on that equilibrium.
   if (n2_ > 0) {
-    update_pieces(Vector::Zero(n2_));
+    const Vector a2 = free_accel.size() > 0 ? Vector(free_accel.tail(n2_)) : Vector();
+    resolve_massless(0.0, y.data(), y.data() + n1_, Vector::Zero(n2_), free_accel.size() > 0 ? &a2 : nullptr, events);
+    factor_pieces();
     total_force(y.data(), f_);
     massless(y.data(), y.data() + n1_, f_, false);
     y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
@@ -294,7 +425,8 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* 
   const double* v = y + n1_;
   const BeforeEvent before = state_before_event(q, v);
   std::vector<PadEvent> events = apply_pad_roots(t, q, v, before, roots_found);
-  if (n2_ > 0) update_pieces(before.q2);  // also after a change of slope without an event
+  // Every root (also a change of slope without an event) re-resolves the massless pads together.
+  if (n2_ > 0) resolve_massless(t, q, v, before.q2, nullptr, events);
   // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
   if (n2_ > 0 && !events.empty()) book_massless_jump(q, v, before, y);
   return events;

@@ -17,7 +17,10 @@
 //
 // Pads on massless nodes enter the static problem: on each linear piece of its law a pad acts as
 // F = A + s delta, so K22' = K22 + diag(s) and the constants A join f2; every change of piece is
-// an event, where K22' is refactored. Rayleigh's K* keeps the pad-free K22.
+// a root, where K22' is refactored. Rayleigh's K* keeps the pad-free K22. At t = 0 and after
+// every root the states of all massless pads are chosen again together (resolve_massless): the
+// pieces of their quasi-static jump laws that the static solution lies on, then the states
+// that solution commits (contact, crushing, unloading, separation, a report pad's stop).
 //
 // Newton matrix of an implicit step (gamma from the integrator):
 //   (I - gamma J) x = b  <=>  (a M* + gamma C_d + c K*) x_v = M* b_v - gamma K* b_q,
@@ -75,6 +78,10 @@ class DropProblem final : public OdeSystem {
   bool newton_setup(double gamma) override;
   void newton_solve(const double* b, double* x) override;
   bool newton_solve_iterative(double gamma, const double* b, double* x) override;
+  /// The energy states are kept to a tenth of rtol (kEnergyToleranceFactor): the balance they
+  /// close is the run's measure of its own accuracy.
+  double tolerance_factor(int i) const override { return i < 2 * n1_ ? 1.0 : kEnergyToleranceFactor; }
+  static constexpr double kEnergyToleranceFactor = 0.1;
 
   /// Largest number of conjugate-gradient iterations newton_solve_iterative accepts (as
   /// predicted from its bound); one iteration costs about one K* application.
@@ -122,9 +129,25 @@ class DropProblem final : public OdeSystem {
   void total_force(const double* q, Vector& f) const;
   // Solves for q2 (and v2 when want_v2) from q, v and f.
   void massless(const double* q, const double* v, const Vector& f, bool want_v2);
-  // Pads on massless nodes: the linear piece of each law at the massless displacements q2, and
-  // K22' = K22 + their stiffnesses, refactored when a stiffness changed.
-  void update_pieces(const Vector& q2);
+  // K22' = K22 + the stiffnesses of the massless pads' current pieces, refactored when one of
+  // them changed.
+  void factor_pieces();
+  // The massless pads' resolver (at t = 0 and after every event): from the compressions q2_from
+  // of before the jump, finds the pieces of every massless pad's jump law (CushionPad::jump_piece)
+  // that are consistent with the static solution q2, by an active-set iteration; then commits the
+  // states it reached (crushing, unloading, separation, contact of a node that came down onto its
+  // pad, a report pad's stop when its node turns up) and repeats while a commit changed a law.
+  // Leaves q2_, v2_ and the pieces at the consistent state; appends one event per change. a2 (or
+  // null) are the massless accelerations that decide a contact at rest.
+  void resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
+                        std::vector<PadEvent>& events);
+  // The active-set iteration of resolve_massless for fixed states: the pieces of the jump laws
+  // from delta0 (per massless pad) that the static solution lies on; q2_ holds the start.
+  void solve_pieces(const double* q, const std::vector<double>& delta0);
+  // The pieces of the jump laws at massless displacements q2, into piece_ and their ids.
+  void pieces_at(const Vector& q2, const std::vector<double>& delta0, std::vector<int>& ids);
+  // Whether q2 lies on the pieces ids (to contact_tol_ at a border).
+  bool on_pieces(const Vector& q2, const std::vector<double>& delta0, const std::vector<int>& ids) const;
   BlockCholesky& massless_factor();
   // y = K*' x with the current massless factor (K22 with the massless pads' stiffnesses).
   void apply_condensed(const double* x, double* y);
@@ -167,7 +190,9 @@ class DropProblem final : public OdeSystem {
   std::vector<int> massless_pads_;                    // pads whose node is massless
   std::vector<std::pair<double, double>> piece_;      // their force F = A + s delta, per pad
   BlockCholesky k22p_factor_;                         // K22 + the massless pads' stiffnesses
+  std::vector<double> factored_s_;                    // the stiffnesses in k22p_factor_ (massless pads)
   bool pads_stiffen_ = false;                         // some massless pad has stiffness now
+  double contact_tol_ = 0;                            // length within which a contact point is met
   bool need_v2_;
   double initial_kinetic_ = 0;
 

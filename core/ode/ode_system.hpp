@@ -24,6 +24,10 @@ class OdeSystem {
   /// Solves (I - gamma J) x = b without newton_setup's matrix, or returns false (x untouched)
   /// when that would not pay at this gamma.
   virtual bool newton_solve_iterative(double /*gamma*/, const double* /*b*/, double* /*x*/) { return false; }
+  /// Component i's relative tolerance as a multiple of the integrator's rtol (1: the same). A
+  /// problem whose states include integrals it checks itself against (energy ledgers) may ask
+  /// for those to be kept tighter.
+  virtual double tolerance_factor(int /*i*/) const { return 1.0; }
 };
 
 }  // namespace dropgrid

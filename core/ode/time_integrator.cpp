@@ -158,6 +158,20 @@ struct TimeIntegrator::Impl {
     return 0;
   }
 
+  // Error weights 1 / (rtol_i |y_i| + atol), rtol_i = rtol x the system's tolerance factor.
+  std::vector<double> rtol_i;
+  void set_weights() {
+    rtol_i.resize(static_cast<std::size_t>(system->size()));
+    for (int i = 0; i < system->size(); ++i) rtol_i[static_cast<std::size_t>(i)] = options.rtol * system->tolerance_factor(i);
+  }
+  static int error_weights(N_Vector y, N_Vector w, void* data) {
+    const auto* s = static_cast<const Impl*>(data);
+    const double* yp = N_VGetArrayPointer_Serial(y);
+    double* wp = N_VGetArrayPointer_Serial(w);
+    for (std::size_t i = 0; i < s->rtol_i.size(); ++i) wp[i] = 1.0 / (s->rtol_i[i] * std::abs(yp[i]) + s->options.atol);
+    return 0;
+  }
+
   void create(double t0) {
     const int nroots = system->root_count();
     std::vector<int> directions(static_cast<std::size_t>(nroots), 1);
@@ -174,7 +188,8 @@ struct TimeIntegrator::Impl {
         check(CVodeSetMinStep(mem, *options.h), "CVodeSetMinStep");
         check(CVodeSetMaxStep(mem, *options.h), "CVodeSetMaxStep");
       } else {
-        check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
+        set_weights();
+        check(CVodeWFtolerances(mem, error_weights), "CVodeWFtolerances");
       }
       if (options.max_order > 0) check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd");
       check(CVodeSetMaxNumSteps(mem, 100000000L), "CVodeSetMaxNumSteps");
@@ -216,7 +231,8 @@ struct TimeIntegrator::Impl {
         check(ERKStepSetFixedStep(mem, *options.h), "ERKStepSetFixedStep");
       } else {
         check(ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-        check(ERKStepSStolerances(mem, options.rtol, options.atol), "ERKStepSStolerances");
+        set_weights();
+        check(ERKStepWFtolerances(mem, error_weights), "ERKStepWFtolerances");
       }
       // Cubic Hermite dense output (y and y' at both ends of the step). ARKODE's default degree
       // 5 costs two extra right-hand sides in every step where dense output or root-finding

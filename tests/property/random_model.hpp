@@ -1,18 +1,23 @@
 // A seeded generator of small random drop models for property-based tests (issue 20): lines and
 // small grids of members with and without torsion, wheels on springs, dashpots, masses with
 // rotary inertia, loads, pads of both laws (force pads, plateaus with a stroke, crush curves
-// that harden or soften) with gaps, Rayleigh damping, a drop velocity or height. Pads sit on
-// massed nodes only for now: pads on massless nodes join when their states are resolved together
-// (issue 20, part 1). The same seed gives the same model on every machine (std::mt19937_64 and
+// that harden or soften) with gaps, Rayleigh damping, a drop velocity or height, and in some
+// models pads on massless nodes (structure nodes whose mass is taken away, where that leaves no
+// mechanism and the pad's envelope does not soften). The draws for the massless nodes come after
+// all others, so a seed's model is the one it was before they existed but for those nodes'
+// masses. The same seed gives the same model on every machine (std::mt19937_64 and
 // dropgrid's own uniform draws; no std distributions, whose results differ between libraries).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <random>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/model/model.hpp"
+#include "core/structure/structural_system.hpp"
 
 namespace dropgrid::testing {
 
@@ -129,13 +134,43 @@ class RandomModel {
     m.analysis.t_end = 2.0 * std::abs(m.drop.velocity) / (G * m.gravity);
     m.analysis.output_interval = m.analysis.t_end / 100;
     for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) m.output_nodes.push_back(n);
+    if (coin(0.4)) make_pads_massless(m, structure);
     return m;
+  }
+
+  /// Takes the mass away from some padded structure nodes whose pad does not soften, one at a
+  /// time, keeping only the changes after which the structure still has no mechanism.
+  void make_pads_massless(Model& m, int structure) {
+    for (std::size_t c = 0; c < m.cushions.size(); ++c) {
+      const Cushion& pad = m.cushions[c];
+      if (pad.node >= structure || !coin(0.5) || softens(m, pad)) continue;
+      std::vector<MassEntry> kept;
+      for (const MassEntry& e : m.masses)
+        if (e.node != pad.node) kept.push_back(e);
+      if (kept.size() < 2) continue;
+      Model trial = m;
+      trial.masses = kept;
+      try {
+        StructuralSystem check(trial);
+      } catch (const std::exception&) {
+        continue;  // a mechanism (ModelError, MechanismError): keep the mass
+      }
+      m.masses = kept;
+    }
   }
 
  private:
   double uniform(double a, double b) { return a + (b - a) * static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
   int pick(int a, int b) { return a + static_cast<int>(gen_() % static_cast<std::uint64_t>(b - a + 1)); }
   bool coin(double p) { return uniform(0, 1) < p; }
+
+  static bool softens(const Model& m, const Cushion& c) {
+    if (c.force) return false;
+    const auto& curve = m.cushion_materials[static_cast<std::size_t>(c.material)].curve;
+    for (std::size_t k = 1; k < curve.size(); ++k)
+      if (curve[k].second < curve[k - 1].second) return true;
+    return false;
+  }
 
   std::mt19937_64 gen_;
 };
