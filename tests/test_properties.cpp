@@ -203,7 +203,24 @@ TEST(Properties, Seed66MaxCrushIsFoundInsideSteps) { EXPECT_TRUE(check_seed(66).
 //        16.1 g): erk restarted after events with its last step size, and after the pad bottomed
 //        that put the unload 0.9 ms late; it now starts with ARKODE's own estimate.
 TEST(Properties, Seed1240ErkAgreesAfterBottoming) { EXPECT_TRUE(check_seed(1240).empty()); }
+//   1    pad on a massless node crossed two breaks of its crush curve unseen (out of equilibrium,
+//        balance 1e-2): the break root aimed at the break ahead of the current compression, which
+//        jumped ahead as the compression passed it; it now aims at the one ahead when the piece
+//        began.
+TEST(Properties, Seed1MasslessPadFollowsItsCurveBreaks) { EXPECT_TRUE(check_seed(1).empty()); }
+//   43   a report pad with a crush curve on a massless node never changed piece (no break root
+//        for the report law).
+TEST(Properties, Seed43ReportCurveOnAMasslessNode) { EXPECT_TRUE(check_seed(43).empty()); }
+//   61   the massless resolver cycled (no force -> envelope -> no force, over a short elastic
+//        line): restricted steps now follow where Newton cycles.
+TEST(Properties, Seed61ResolverDoesNotCycle) { EXPECT_TRUE(check_seed(61).empty()); }
+//   681  a pad on a massless node that touched at t = 0 with its elastic line steeper than the
+//        envelope stayed elastic and pushed above the envelope (its yield root was exactly 0
+//        at the start); it now goes onto the envelope at once, as at contact.
+TEST(Properties, Seed681MasslessContactAtStartOnTheEnvelope) { EXPECT_TRUE(check_seed(681).empty()); }
 // Open (issue 20), run with --gtest_also_run_disabled_tests:
+//   600 (massless equilibrium off by 5 % after 0.56 ms), 852 (energy balance 3e-6), 924 (adams
+//        and bdf differ by 1.1e-4 in a max crush), found among seeds 201-1200;
 //   energy balance between 1e-6 and 2e-6 (the target is 1e-7): 1132, 1148, 1223, 1251, 1334,
 //        1412, 1453, 1495, 1817, 1896, 1985 (seeds up to 2200).
 TEST(Properties, DISABLED_Seed1132EnergyBalance) { EXPECT_TRUE(check_seed(1132).empty()); }

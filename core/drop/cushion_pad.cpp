@@ -206,6 +206,7 @@ CushionPad::Change CushionPad::settle_jump_state(double t, double delta0, double
     state_ = PadState::free;
   } else if (state_ == PadState::free) {
     state_ = line_state();
+    settle(delta);  // at once on the envelope where the line would rise above it (as at contact)
   }
   if (state_ != PadState::free && v > 0 && !stop_time_) stop_time_ = t;
   return changed();
