@@ -73,7 +73,7 @@ Outcome run_checked(const Model& m, Integrator integrator) {
       if (f < -1e-9 * std::max(1.0, env))
         out.problems.push_back("pad " + std::to_string(i) + " pulls (F = " + std::to_string(f) + ") at t = " + std::to_string(t));
       if (f > 0 && f > env * (1 + 1e-9) + 1e-9)
-        out.problems.push_back("pad " + std::to_string(i) + " pushes " + std::to_string(f) + " above its envelope " +
+        out.problems.push_back("pad " + std::to_string(i) + " pushes " + std::to_string(f) + " at crush " + std::to_string(crush) + " above its envelope " +
                                std::to_string(env) + " at t = " + std::to_string(t));
     }
   };
@@ -82,6 +82,8 @@ Outcome run_checked(const Model& m, Integrator integrator) {
   // (massless nodes carry no gravity). Tolerance: 1e-9 of the largest term, rounding of the
   // solves on these small models.
   const SparseMatrix k = symmetric_from_lower(s.stiffness_lower());
+  double weight = 0;
+  for (const MassEntry& e : model.masses) weight += e.m * model.gravity;
   const int n1 = s.n_massed();
   obs.snapshot_every = 1;
   bool out_of_equilibrium = false;
@@ -92,9 +94,10 @@ Outcome run_checked(const Model& m, Integrator integrator) {
     const Vector& u = snap.kinematics.u;
     const Vector r = k * u - f;
     // Row scale: the sizes of the terms that cancel, sum_j |K_ij u_j| + |f_i|, with a floor of
-    // 1e-9 of the largest row's (a row whose terms are all ~0 is in equilibrium to rounding).
+    // 1e-9 of the largest row's plus the model's weight (a row whose terms are all ~0, as at
+    // t = 0, is in equilibrium to rounding).
     const Vector terms = k.cwiseAbs() * u.cwiseAbs() + f.cwiseAbs();
-    const double floor = 1e-9 * terms.maxCoeff() + 1e-300;
+    const double floor = 1e-9 * (terms.maxCoeff() + weight) + 1e-300;
     for (int i = n1; i < r.size(); ++i)
       if (std::abs(r(i)) > 1e-8 * std::max(terms(i), floor)) {
         const double scale = std::max(terms(i), floor);
@@ -218,12 +221,22 @@ TEST(Properties, Seed61ResolverDoesNotCycle) { EXPECT_TRUE(check_seed(61).empty(
 //        envelope stayed elastic and pushed above the envelope (its yield root was exactly 0
 //        at the start); it now goes onto the envelope at once, as at contact.
 TEST(Properties, Seed681MasslessContactAtStartOnTheEnvelope) { EXPECT_TRUE(check_seed(681).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests:
-//   600 (massless equilibrium off by 5 % after 0.56 ms), 852 (energy balance 3e-6), 924 (adams
-//        and bdf differ by 1.1e-4 in a max crush), found among seeds 201-1200;
-//   energy balance between 1e-6 and 2e-6 (the target is 1e-7): 1132, 1148, 1223, 1251, 1334,
-//        1412, 1453, 1495, 1817, 1896, 1985 (seeds up to 2200).
-TEST(Properties, DISABLED_Seed1132EnergyBalance) { EXPECT_TRUE(check_seed(1132).empty()); }
+//   600  a pad whose static solution lay on the border of two pieces (at its contact point) went
+//        on with the piece behind its node's motion (separated, yet solved with its elastic line):
+//        the piece ahead of the motion is now chosen, with the motion it gives.
+TEST(Properties, Seed600PiecesFollowTheMotionAtABorder) { EXPECT_TRUE(check_seed(600).empty()); }
+//   1088 a report pad with a crush curve on a massless node that jumped up off its pad at t = 0
+//        kept pushing with its first segment extended below 0 (a pulling force in the static
+//        problem); below its start a curve keeps its first value, and its start is a break.
+TEST(Properties, Seed1088ReportCurveBelowItsStart) { EXPECT_TRUE(check_seed(1088).empty()); }
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 36 fail:
+//   energy balance between 1e-6 and 3e-6 (the target is 1e-7): 852, 1495, 1817, 1896, 1985, 2033,
+//        2355, 2471, 2505, 2862, 3619, 3814, 3866, 4525, 4878;
+//   integrators differing in a max crush or stop time by 1e-5 to 1e-3 relative: 924, 1568, 1615,
+//        1854, 2112, 2229, 2298, 2360, 2370, 2436, 2880, 3133, 3414, 3909, 4225, 4570, 4732, 4891;
+//   a pad that gave out more than it stored: 2436, 2445, 3619, 3771; 1184 (massless equilibrium
+//        at t = 0 off by 1.7e-8).
+TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 
 }  // namespace
 }  // namespace dropgrid

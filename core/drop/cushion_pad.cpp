@@ -42,8 +42,11 @@ constexpr double kBreakSnap = 1e-12;
 bool past(double delta, double b) { return delta >= b - kBreakSnap * std::abs(b); }
 }  // namespace
 
+bool CrushForce::below_start(double delta) const { return delta < -kBreakSnap * thickness; }
+
 double CrushForce::slope(double delta) const {
   if (curve.empty()) return bottom_slope > 0 && past(delta, stroke) ? bottom_slope : 0.0;
+  if (below_start(delta)) return 0.0;  // the curve's first value holds below 0 (operator() clips the strain)
   const auto k = static_cast<std::size_t>(segment(delta));
   const auto [e0, s0] = curve[k];
   const auto [e1, s1] = curve[k + 1];
@@ -52,6 +55,7 @@ double CrushForce::slope(double delta) const {
 
 double CrushForce::next_break(double delta) const {
   if (curve.empty()) return bottom_slope > 0 && !past(delta, stroke) ? stroke : kInf;
+  if (below_start(delta)) return 0.0;  // the curve begins
   for (std::size_t k = 1; k + 1 < curve.size(); ++k)
     if (!past(delta, curve[k].first * thickness)) return curve[k].first * thickness;
   return kInf;
@@ -59,6 +63,7 @@ double CrushForce::next_break(double delta) const {
 
 int CrushForce::segment(double delta) const {
   if (curve.empty()) return bottom_slope > 0 && past(delta, stroke) ? 1 : 0;
+  if (below_start(delta)) return -1;  // below the curve: its first value, constant
   int k = 0;
   while (static_cast<std::size_t>(k) + 2 < curve.size() && past(delta, curve[static_cast<std::size_t>(k) + 1].first * thickness))
     ++k;
@@ -132,7 +137,7 @@ std::pair<double, double> CushionPad::affine(double delta) const {
 LawPiece CushionPad::jump_piece(double delta0, double delta) const {
   auto envelope_piece = [&] {
     const double s = envelope_.slope(delta);
-    return LawPiece{envelope_(delta) - s * delta, s, 2 + envelope_.segment(delta)};
+    return LawPiece{envelope_(delta) - s * delta, s, 3 + envelope_.segment(delta)};
   };
   if (law_ == CushionLaw::report) return on_envelope() ? envelope_piece() : LawPiece{};
   // The elastic line through (c, 0) with slope ke, capped by the envelope; where the two meet
@@ -272,7 +277,11 @@ void CushionPad::roots(double w, double v, double* g) const {
 }
 
 void CushionPad::settle(double delta) {
-  if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) && envelope_.slope(delta) < ke_) state_ = envelope_state();
+  // "Above" to rounding: at the contact point both are 0, and a compression of -1e-17 must not
+  // keep a line steeper than the envelope off it (its yield root would start at exactly 0).
+  const double rounding = 1e-12 * ke_ * std::max(std::abs(delta), envelope_.thickness);
+  if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) + rounding && envelope_.slope(delta) < ke_)
+    state_ = envelope_state();
 }
 
 CushionPad::Change CushionPad::start(double w, double v, double a) {

@@ -69,12 +69,15 @@ struct CrushForce {
   double slope(double delta) const;
   /// Smallest compression above delta where the slope changes (infinity if none).
   double next_break(double delta) const;
-  /// Which linear segment lies just above delta (0, 1, ...), consistent with slope().
+  /// Which linear segment lies just above delta (0, 1, ...; -1 below a curve's start),
+  /// consistent with slope().
   int segment(double delta) const;
+  /// Whether delta lies below where a curve begins (beyond rounding).
+  bool below_start(double delta) const;
 };
 
 /// One linear piece of a pad's force law, F = a + s delta, and which piece it is (0: no force,
-/// 1: an elastic line, 2 + k: segment k of the envelope).
+/// 1: an elastic line, 3 + k: segment k of the envelope, 2: a curve's constant part below 0).
 struct LawPiece {
   double a = 0, s = 0;
   int id = 0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/linalg/conjugate_gradient.hpp"
@@ -189,6 +191,32 @@ void DropProblem::solve_pieces(const double* q, const std::vector<double>& delta
   throw SolverError("the pads on massless nodes " + names + " find no consistent state together; give these nodes mass");
 }
 
+void DropProblem::orient_pieces(const double* q, const double* v, const std::vector<double>& delta0) {
+  // A pad whose static solution lies on a border of its law (at its contact point, where the
+  // elastic line meets the envelope) goes on with the piece ahead of its node's motion; the
+  // motion depends on the pieces (v2 = -K22'^-1 K21 v), so they are chosen until they agree.
+  // Both pieces give the same force at the border, so q2 stays.
+  const double probe = 10 * contact_tol_;
+  for (std::size_t round = 0; round <= 2 * massless_pads_.size() + 2; ++round) {
+    total_force(q, f_);
+    massless(q, v, f_, true);
+    bool changed = false;
+    for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+      const auto p = static_cast<std::size_t>(massless_pads_[j]);
+      const int e2 = pad_eq_[p] - n1_;
+      const double delta = pads_[p].compression(q2_(e2)), rate = -v2_(e2);
+      const CushionPad& pad = pads_[p];
+      if (rate == 0 || pad.jump_piece(delta0[j], delta - probe).id == pad.jump_piece(delta0[j], delta + probe).id) continue;
+      const LawPiece ahead = pad.jump_piece(delta0[j], delta + (rate > 0 ? probe : -probe));
+      if (ahead.a == piece_[p].first && ahead.s == piece_[p].second) continue;
+      piece_[p] = {ahead.a, ahead.s};
+      changed = true;
+    }
+    if (!changed) return;
+    factor_pieces();
+  }
+}
+
 void DropProblem::resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
                                    std::vector<PadEvent>& events) {
   if (massless_pads_.empty()) return;
@@ -205,8 +233,7 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
     if (round == max_rounds)
       throw SolverError("the pads on massless nodes find no consistent state at t = " + std::to_string(t));
     solve_pieces(q, delta0);
-    total_force(q, f_);
-    massless(q, v, f_, true);
+    orient_pieces(q, v, delta0);
     bool law_changed = false;
     for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
       const auto p = static_cast<std::size_t>(massless_pads_[j]);
@@ -240,6 +267,7 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
   factor_pieces();
   total_force(q, f_);
   massless(q, v, f_, true);
+  if (std::getenv("DG_DEBUG")) for (int p : massless_pads_) { const auto i = static_cast<std::size_t>(p); std::fprintf(stderr, "t=%.9g pad %d state %s delta %.12g v2 %.6g piece %.6g %.6g\n", t, pads_[i].node_id(), pad_state_name(pads_[i].state()), pads_[i].compression(q2_(pad_eq_[i]-n1_)), v2_(pad_eq_[i]-n1_), piece_[i].first, piece_[i].second); }
 }
 
 BlockCholesky& DropProblem::massless_factor() {

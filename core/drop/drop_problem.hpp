@@ -144,6 +144,9 @@ class DropProblem final : public OdeSystem {
   // The active-set iteration of resolve_massless for fixed states: the pieces of the jump laws
   // from delta0 (per massless pad) that the static solution lies on; q2_ holds the start.
   void solve_pieces(const double* q, const std::vector<double>& delta0);
+  // For pads whose solution lies on a border of their law: the piece ahead of their motion;
+  // leaves q2_, v2_ solved with the pieces.
+  void orient_pieces(const double* q, const double* v, const std::vector<double>& delta0);
   // The pieces of the jump laws at massless displacements q2, into piece_ and their ids.
   void pieces_at(const Vector& q2, const std::vector<double>& delta0, std::vector<int>& ids);
   // Whether q2 lies on the pieces ids (to contact_tol_ at a border).
