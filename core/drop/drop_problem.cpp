@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/linalg/conjugate_gradient.hpp"
@@ -267,7 +265,6 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
   factor_pieces();
   total_force(q, f_);
   massless(q, v, f_, true);
-  if (std::getenv("DG_DEBUG")) for (int p : massless_pads_) { const auto i = static_cast<std::size_t>(p); std::fprintf(stderr, "t=%.9g pad %d state %s delta %.12g v2 %.6g piece %.6g %.6g\n", t, pads_[i].node_id(), pad_state_name(pads_[i].state()), pads_[i].compression(q2_(pad_eq_[i]-n1_)), v2_(pad_eq_[i]-n1_), piece_[i].first, piece_[i].second); }
 }
 
 BlockCholesky& DropProblem::massless_factor() {
