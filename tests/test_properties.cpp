@@ -11,9 +11,8 @@
 // Seeds: 1 to 200 by default; DROPGRID_PROPERTY_SEEDS=FIRST:COUNT runs others
 // (scripts/property_campaign.sh runs thousands and prints the seeds that fail). A seed that ever
 // fails becomes a named regression case below, with its reason. The models are far below the
-// size where dropgrid's loops run on threads, so 1 and 2 threads are the same code path here
-// (thread-count independence is tested on large models in test_vector_kernels and
-// test_block_cholesky).
+// size where dropgrid's loops run on threads; SameResultsOnOneAndTwoThreads lowers that size so
+// that every loop takes its threaded path, and compares 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +22,12 @@
 #include <string>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "core/drop/drop_simulation.hpp"
+#include "core/linalg/parallel.hpp"
 #include "core/model/assembly.hpp"
 #include "io/model_writer.hpp"
 #include "tests/property/random_model.hpp"
@@ -197,6 +201,39 @@ TEST(Properties, InvariantsHoldOnRandomModels) {
   }
   std::printf("%llu seeds, %d failed\n", static_cast<unsigned long long>(count), failed);
 }
+
+#ifdef _OPENMP
+TEST(Properties, SameResultsOnOneAndTwoThreads) {
+  // Every parallel loop of dropgrid is written to give the same result on any number of threads
+  // (parallel.hpp). With the threaded paths forced on these small models (threshold 1), 1 and 2
+  // threads must agree exactly: events, strokes, stop times, peaks and energies, bit for bit.
+  const int threads = omp_get_max_threads();
+  set_parallel_threshold(1);
+  // Five seeds with pads on massless nodes among them (a threaded region costs microseconds,
+  // and these runs have thousands of them per step).
+  for (std::uint64_t seed : {1, 2, 43, 61, 600}) {
+    const Model m = testing::RandomModel(seed).build();
+    DropResult r[2];
+    for (int k = 0; k < 2; ++k) {
+      omp_set_num_threads(k + 1);
+      StructuralSystem s(m);
+      DropProblem p(s);
+      r[k] = simulate(p, {});
+    }
+    ASSERT_EQ(r[0].events_count, r[1].events_count) << "seed " << seed;
+    EXPECT_EQ(r[0].energy.balance_error, r[1].energy.balance_error) << "seed " << seed;
+    EXPECT_EQ(r[0].energy.kinetic, r[1].energy.kinetic) << "seed " << seed;
+    for (std::size_t i = 0; i < r[0].pads.size(); ++i) {
+      EXPECT_EQ(r[0].pads[i].max_crush, r[1].pads[i].max_crush) << "seed " << seed << " pad " << i;
+      EXPECT_EQ(r[0].pads[i].stop_time, r[1].pads[i].stop_time) << "seed " << seed << " pad " << i;
+    }
+    for (std::size_t i = 0; i < r[0].nodes.size(); ++i)
+      EXPECT_EQ(r[0].nodes[i].peak_accel_g, r[1].nodes[i].peak_accel_g) << "seed " << seed << " node " << i;
+  }
+  set_parallel_threshold(kParallelThreshold);
+  omp_set_num_threads(threads);
+}
+#endif
 
 // Seeds that failed once, with their reasons. Fixed:
 //   66   wheel pad's max crush differed by 1.5e-5 between integrators: the largest crush was

@@ -37,7 +37,7 @@ void BlockCholesky::analyze(const SparseMatrix& lower) {
   for (int i = 0; i < n_; ++i)
     if (root[static_cast<std::size_t>(i)] == i) components.push_back(i);
   // Small matrices, or ones that do not split: one block.
-  if (components.size() < 2 || n_ < kParallelThreshold) {
+  if (components.size() < 2 || n_ < parallel_threshold()) {
     parts_.emplace_back();
     parts_.back().factor = SparseCholesky(ordering_);
     parts_.back().factor.analyze(lower);

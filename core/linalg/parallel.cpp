@@ -6,6 +6,13 @@
 
 namespace dropgrid {
 
+namespace {
+std::ptrdiff_t threshold = kParallelThreshold;
+}
+
+std::ptrdiff_t parallel_threshold() { return threshold; }
+void set_parallel_threshold(std::ptrdiff_t n) { threshold = n; }
+
 int max_threads() {
 #ifdef _OPENMP
   return omp_get_max_threads();

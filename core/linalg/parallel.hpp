@@ -1,6 +1,7 @@
 // OpenMP helpers. Thread count comes from OMP_NUM_THREADS (OpenMP's own rule). Loops below
-// kParallelThreshold items run serially: for small models a parallel region costs more than it
-// saves. Every parallel loop in dropgrid gives results independent of the thread count.
+// parallel_threshold() items (kParallelThreshold) run serially: for small models a parallel
+// region costs more than it saves. Every parallel loop in dropgrid gives results independent of
+// the thread count; tests lower the threshold to check that on small models.
 //
 // An exception must not leave an OpenMP region (the runtime would terminate the program):
 // ExceptionCarrier catches inside the region and rethrows on the calling thread after it.
@@ -14,6 +15,12 @@
 namespace dropgrid {
 
 inline constexpr std::ptrdiff_t kParallelThreshold = 20000;
+
+/// The size from which loops run on threads: kParallelThreshold unless a test set another.
+std::ptrdiff_t parallel_threshold();
+/// Sets parallel_threshold() (tests: 1 puts every loop on the threaded path). Not thread-safe:
+/// call it between runs.
+void set_parallel_threshold(std::ptrdiff_t n);
 
 /// Number of threads an OpenMP parallel region would use (1 without OpenMP).
 int max_threads();

@@ -15,7 +15,7 @@ void multiply_transposed(const SparseMatrix& a, const double* x, double* y, doub
     y[j] = (beta == 0 ? 0.0 : beta * y[j]) + alpha * sum;
   };
   // Small products run outside any OpenMP region: even a serialised region costs microseconds.
-  if (a.nonZeros() <= 4 * kParallelThreshold) {
+  if (a.nonZeros() <= 4 * parallel_threshold()) {
     for (std::ptrdiff_t j = 0; j < cols; ++j) column(j);
     return;
   }

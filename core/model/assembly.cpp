@@ -37,7 +37,7 @@ EquationTable equation_table(const ElementList& all, const DofMap& dofs, Contrib
   t.eq.assign(t.elements.size() * kMaxDofs, -1);
   const auto n = static_cast<std::ptrdiff_t>(t.elements.size());
   ExceptionCarrier errors;
-#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t e = 0; e < n; ++e) {
     errors.run([&] {
       const Element& el = *t.elements[static_cast<std::size_t>(e)];
@@ -87,7 +87,7 @@ void column_rows(const EquationTable& t, const Incidence& inc, int j, std::vecto
 template <typename F>
 void for_each_column(const EquationTable& t, const Incidence& inc, int n, F&& f) {
   ExceptionCarrier errors;
-#pragma omp parallel if (n > kParallelThreshold)
+#pragma omp parallel if (n > parallel_threshold())
   {
     std::vector<int> rows;
 #pragma omp for schedule(static)

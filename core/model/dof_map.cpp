@@ -41,7 +41,7 @@ DofMap DofMap::build(const ElementList& elements, int n_nodes) {
   std::vector<unsigned char> flags(slots, 0);
   const auto n_elements = static_cast<std::ptrdiff_t>(elements.size());
   ExceptionCarrier errors;
-#pragma omp parallel if (n_elements > kParallelThreshold)
+#pragma omp parallel if (n_elements > parallel_threshold())
   {
     std::vector<unsigned char> local;
     errors.run([&] { local.assign(slots, 0); });

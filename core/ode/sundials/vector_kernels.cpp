@@ -20,7 +20,7 @@ inline Index length(N_Vector v) { return NV_LENGTH_S(v); }
 // f(i) for every i < n; threads for long vectors.
 template <typename F>
 void for_each(Index n, F&& f) {
-  if (n >= kParallelThreshold) {
+  if (n >= parallel_threshold()) {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) f(i);
   } else {
@@ -42,7 +42,7 @@ double reduce(Index n, double init, Term&& term, Op&& op) {
   const Index blocks = (n + kReductionBlock - 1) / kReductionBlock;
   if (blocks <= 1) return blocks == 1 ? block(0) : init;
   std::vector<double> partial(static_cast<std::size_t>(blocks));
-  if (n >= kParallelThreshold) {
+  if (n >= parallel_threshold()) {
 #pragma omp parallel for schedule(static)
     for (Index b = 0; b < blocks; ++b) partial[static_cast<std::size_t>(b)] = block(b);
   } else {
