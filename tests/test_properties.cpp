@@ -266,13 +266,19 @@ TEST(Properties, Seed600PiecesFollowTheMotionAtABorder) { EXPECT_TRUE(check_seed
 //        kept pushing with its first segment extended below 0 (a pulling force in the static
 //        problem); below its start a curve keeps its first value, and its start is a break.
 TEST(Properties, Seed1088ReportCurveBelowItsStart) { EXPECT_TRUE(check_seed(1088).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 36 fail:
+//   924  adams and bdf differed by 1.2e-4 in the max crush of a pad on a massless node: its crush
+//        was sampled at step ends only (adams steps long); now inside steps too, as on massed
+//        nodes (one solve of three columns a step).
+TEST(Properties, Seed924MasslessMaxCrushInsideSteps) { EXPECT_TRUE(check_seed(924).empty()); }
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 24 fail:
 //   energy balance between 1e-6 and 3e-6 (the target is 1e-7): 852, 1495, 1817, 1896, 1985, 2033,
 //        2355, 2471, 2505, 2862, 3619, 3814, 3866, 4525, 4878;
-//   integrators differing in a max crush or stop time by 1e-5 to 1e-3 relative: 924, 1568, 1615,
-//        1854, 2112, 2229, 2298, 2360, 2370, 2436, 2880, 3133, 3414, 3909, 4225, 4570, 4732, 4891;
-//   a pad that gave out more than it stored: 2436, 2445, 3619, 3771; 1184 (massless equilibrium
-//        at t = 0 off by 1.7e-8).
+//   bdf's stop time 6e-5 relative from adams' and erk's (which agree): 2360, 2370, 3909, 4570;
+//        4225 (max crush 2e-5); 2229 (erk's peak g of a falling node -0.988 against -1);
+//   a pad on a massless node that gave out more than it stored: 2445 (an elastic pad that
+//        separates inside a jump: the contract's ½(F- + F+) dw books it more than its path),
+//        3771 (a report pad whose start lifts its node, which never comes back down: see
+//        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
 TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 
 }  // namespace

@@ -483,6 +483,18 @@ const Kinematics& DropProblem::kinematics(const double* y, const double* ydot) {
   return k;
 }
 
+void DropProblem::massless_displacements(const double* const* y, int count, Eigen::MatrixXd& out) {
+  out.resize(n2_, count);
+  if (n2_ == 0 || count == 0) return;
+  total_force(y[0], f_);  // its massless part is the same for every state: loads and pieces
+  const PartitionedMatrix& b = cs_->blocks();
+  for (int k = 0; k < count; ++k) {
+    multiply_transposed(b.k12, y[k], out.col(k).data(), -1.0, 0.0);
+    out.col(k) += f_.tail(n2_);
+  }
+  massless_factor().solve(out.data(), out.data(), count);
+}
+
 double DropProblem::kinetic_energy(const double* y) const {
   const Eigen::Map<const Vector> v(y + n1_, n1_);
   return 0.5 * v.dot(m_.cwiseProduct(v));

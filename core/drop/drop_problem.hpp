@@ -107,6 +107,9 @@ class DropProblem final : public OdeSystem {
   /// Every active DOF's displacement, velocity and acceleration at (y, y'). The reference stays
   /// valid until the next call.
   const Kinematics& kinematics(const double* y, const double* ydot);
+  /// The massless displacements q2 at the massed displacements of states y[0..count), with the
+  /// current pieces (one solve of count columns): column k of `out` (n_massless rows).
+  void massless_displacements(const double* const* y, int count, Eigen::MatrixXd& out);
   /// The result of the last kinematics() call.
   const Kinematics& last_kinematics() const { return kinematics_; }
 

@@ -99,13 +99,27 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
     peak(nodes_[i], ym[eq], ydm[n1 + eq]);
     peak(nodes_[i], w, a);
   }
-  // The pads' largest crush inside the step, on massed nodes (the state does not change inside a
-  // step: events are at step ends). Massless nodes' crush is sampled at step ends only.
+  // The pads' largest crush inside the step (the state does not change inside a step: events are
+  // at step ends). On massless nodes the displacements come from one solve of three columns.
+  bool massless_pads = false;
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const int eq = p_.pad_equation(static_cast<int>(i));
-    if (eq >= n1) continue;
+    if (eq >= n1) {
+      massless_pads = true;
+      continue;
+    }
     const CushionPad& pad = p_.pads()[i];
     pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(ym[eq]), pad.crush(vertex(y0[eq], ym[eq], y1[eq]))});
+  }
+  if (!massless_pads) return;
+  const double* states[3] = {y0, ym, y1};
+  p_.massless_displacements(states, 3, q2_steps_);
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    const int e2 = p_.pad_equation(static_cast<int>(i)) - n1;
+    if (e2 < 0) continue;
+    const CushionPad& pad = p_.pads()[i];
+    const double w0 = q2_steps_(e2, 0), wm = q2_steps_(e2, 1), w1 = q2_steps_(e2, 2);
+    pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(wm), pad.crush(vertex(w0, wm, w1))});
   }
 }
 

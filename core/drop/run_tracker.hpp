@@ -71,6 +71,7 @@ class RunTracker {
   void sample_members(const Kinematics& k);
 
   DropProblem& p_;
+  Eigen::MatrixXd q2_steps_;  // massless displacements at a step's start, middle and end
   const Model& model_;
   const DofMap& dofs_;
   std::vector<const GridMember*> member_elements_;
