@@ -137,7 +137,7 @@ std::pair<double, double> CushionPad::affine(double delta) const {
 LawPiece CushionPad::jump_piece(double delta0, double delta) const {
   auto envelope_piece = [&] {
     const double s = envelope_.slope(delta);
-    return LawPiece{envelope_(delta) - s * delta, s, 3 + envelope_.segment(delta)};
+    return LawPiece{envelope_(delta) - s * delta, s, LawPiece::kEnvelope + 1 + envelope_.segment(delta)};
   };
   if (law_ == CushionLaw::report) return on_envelope() ? envelope_piece() : LawPiece{};
   // The elastic line through (c, 0) with slope ke, capped by the envelope; where the two meet
@@ -149,14 +149,14 @@ LawPiece CushionPad::jump_piece(double delta0, double delta) const {
     const bool meet = std::abs(line - env) <= 1e-12 * std::max(std::abs(line), std::abs(env));
     const double slope = envelope_.slope(delta);
     const bool on_line = meet ? slope > ke || (slope == ke && !on_envelope()) : line < env;
-    return on_line ? LawPiece{-ke * c, ke, 1} : envelope_piece();
+    return on_line ? LawPiece{-ke * c, ke, LawPiece::kLine} : envelope_piece();
   };
   if (!on_envelope()) return capped_line(ke_, c_);  // free, elastic or unloaded
   const double f0 = envelope_(delta0);
   if (delta >= delta0) return capped_line(ke_, delta0 - f0 / ke_);
   const double ku = std::max(k_, envelope_.slope(delta0));
   const double c = delta0 - f0 / ku;
-  return delta <= c ? LawPiece{} : LawPiece{-ku * c, ku, 1};
+  return delta <= c ? LawPiece{} : LawPiece{-ku * c, ku, LawPiece::kLine};
 }
 
 CushionPad::Change CushionPad::settle_after_jump(double t, double delta0, double delta, double v, double tol) {
@@ -179,30 +179,23 @@ CushionPad::Change CushionPad::settle_jump_state(double t, double delta0, double
   };
   if (law_ == CushionLaw::report) {
     if (!on_envelope()) return std::nullopt;
-    if (v >= 0) return apply(PadRoot::stop, t, delta, v);  // the jump turned the node up
+    if (v >= 0) return transition(PadRoot::stop, t, delta, v);  // the jump turned the node up
     if (!bottomed_) mark_bottomed();
     return changed();
   }
   if (on_envelope()) {
-    if (delta < delta0 - tol) {  // unloading in the jump: along the new line
-      const double f0 = envelope_(delta0);
-      ke_ = std::max(k_, envelope_.slope(delta0));
-      c_ = delta0 - f0 / ke_;
-      if (!stop_time_) stop_time_ = t;
-      state_ = PadState::unloaded;
-    } else if (jump_piece(delta0, std::max(delta, delta0)).id == 1) {  // loading on, the envelope steeper
+    if (delta < delta0 - tol) {  // unloading in the jump: along the new line from where it began
+      transition(PadRoot::unload, t, delta0, v);
+    } else if (jump_piece(delta0, std::max(delta, delta0)).id == LawPiece::kLine) {  // loading on, the envelope steeper
       c_ = delta0 - envelope_(delta0) / ke_;
       state_ = PadState::unloaded;
     }
-  } else if (delta > delta0 + tol && jump_piece(delta0, delta).id >= 2) {  // onto the envelope in the jump
+  } else if (delta > delta0 + tol && jump_piece(delta0, delta).on_envelope()) {  // onto the envelope in the jump
     state_ = envelope_state();
   }
   if (on_envelope()) {
     if (!bottomed_) mark_bottomed();
-    if (v > 0) {  // turned up in the jump: unload from here at once
-      const Change unload = apply(PadRoot::unload, t, delta, v);
-      (void)unload;
-    }
+    if (v > 0) transition(PadRoot::unload, t, delta, v);  // turned up in the jump: unload from here at once
     return changed();
   }
   // On the elastic line or free: in contact beyond c, or at c moving in.

@@ -76,11 +76,14 @@ struct CrushForce {
   bool below_start(double delta) const;
 };
 
-/// One linear piece of a pad's force law, F = a + s delta, and which piece it is (0: no force,
-/// 1: an elastic line, 3 + k: segment k of the envelope, 2: a curve's constant part below 0).
+/// One linear piece of a pad's force law, F = a + s delta, and which piece it is: kNone (no
+/// force), kLine (an elastic line), or from kEnvelope on the envelope's (kEnvelope: a curve's
+/// constant part below 0, kEnvelope + 1 + k: segment k).
 struct LawPiece {
+  static constexpr int kNone = 0, kLine = 1, kEnvelope = 2;
   double a = 0, s = 0;
-  int id = 0;
+  int id = kNone;
+  bool on_envelope() const { return id >= kEnvelope; }
 };
 
 class CushionPad {

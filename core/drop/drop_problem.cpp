@@ -216,8 +216,7 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   if (n2_ > 0) {
     const Vector a2 = free_accel.size() > 0 ? Vector(free_accel.tail(n2_)) : Vector();
     resolve_massless(0.0, y.data(), y.data() + n1_, Vector::Zero(n2_), free_accel.size() > 0 ? &a2 : nullptr, events);
-    factor_pieces();
-    total_force(y.data(), f_);
+    total_force(y.data(), f_);  // q2 (the resolver leaves it too, but there may be no massless pads)
     massless(y.data(), y.data() + n1_, f_, false);
     y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
     for (std::size_t p = 0; p < pads_.size(); ++p)

@@ -145,8 +145,11 @@ class DropProblem final : public OdeSystem {
   void resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
                         std::vector<PadEvent>& events);
   // The active-set iteration of resolve_massless for fixed states: the pieces of the jump laws
-  // from delta0 (per massless pad) that the static solution lies on; q2_ holds the start.
-  void solve_pieces(const double* q, const std::vector<double>& delta0);
+  // from delta0 (per massless pad) that the static solution lies on, from q2 = start; leaves
+  // the solution in q2_.
+  void solve_pieces(const double* q, const Vector& start, const std::vector<double>& delta0);
+  // Compression of massless pad j (of massless_pads_) at massless displacements q2.
+  double massless_compression(std::size_t j, const Vector& q2) const;
   // For pads whose solution lies on a border of their law: the piece ahead of their motion;
   // leaves q2_, v2_ solved with the pieces.
   void orient_pieces(const double* q, const double* v, const std::vector<double>& delta0);

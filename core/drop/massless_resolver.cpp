@@ -35,10 +35,15 @@ void DropProblem::factor_pieces() {
   }
 }
 
+double DropProblem::massless_compression(std::size_t j, const Vector& q2) const {
+  const auto p = static_cast<std::size_t>(massless_pads_[j]);
+  return pads_[p].compression(q2(pad_eq_[p] - n1_));
+}
+
 void DropProblem::pieces_at(const Vector& q2, const std::vector<double>& delta0, std::vector<int>& ids) {
   for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
     const auto p = static_cast<std::size_t>(massless_pads_[j]);
-    const LawPiece piece = pads_[p].jump_piece(delta0[j], pads_[p].compression(q2(pad_eq_[p] - n1_)));
+    const LawPiece piece = pads_[p].jump_piece(delta0[j], massless_compression(j, q2));
     piece_[p] = {piece.a, piece.s};
     ids[j] = piece.id;
   }
@@ -49,7 +54,7 @@ bool DropProblem::on_pieces(const Vector& q2, const std::vector<double>& delta0,
   // force there: the one it was solved with is kept.
   for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
     const auto p = static_cast<std::size_t>(massless_pads_[j]);
-    const double delta = pads_[p].compression(q2(pad_eq_[p] - n1_));
+    const double delta = massless_compression(j, q2);
     const LawPiece piece = pads_[p].jump_piece(delta0[j], delta);
     if (piece.id == ids[j]) continue;
     const auto [a, s] = piece_[p];
@@ -58,12 +63,11 @@ bool DropProblem::on_pieces(const Vector& q2, const std::vector<double>& delta0,
   return true;
 }
 
-void DropProblem::solve_pieces(const double* q, const std::vector<double>& delta0) {
+void DropProblem::solve_pieces(const double* q, const Vector& start, const std::vector<double>& delta0) {
   // Semi-smooth Newton on K22 q2 = f2(q2) - K21 q with each pad's piecewise-linear law: take the
   // pieces at the current trial, solve with them, stop when the solution lies on the same pieces.
   std::vector<std::vector<int>> seen;
   std::vector<int> ids(massless_pads_.size());
-  const Vector start = q2_;
   pieces_at(start, delta0, ids);
   for (;;) {
     seen.push_back(ids);
@@ -119,8 +123,7 @@ void DropProblem::orient_pieces(const double* q, const double* v, const std::vec
     bool changed = false;
     for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
       const auto p = static_cast<std::size_t>(massless_pads_[j]);
-      const int e2 = pad_eq_[p] - n1_;
-      const double delta = pads_[p].compression(q2_(e2)), rate = -v2_(e2);
+      const double delta = massless_compression(j, q2_), rate = -v2_(pad_eq_[p] - n1_);
       const CushionPad& pad = pads_[p];
       if (rate == 0 || pad.jump_piece(delta0[j], delta - probe).id == pad.jump_piece(delta0[j], delta + probe).id) continue;
       const LawPiece ahead = pad.jump_piece(delta0[j], delta + (rate > 0 ? probe : -probe));
@@ -137,26 +140,22 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
                                    std::vector<PadEvent>& events) {
   if (massless_pads_.empty()) return;
   std::vector<double> delta0(massless_pads_.size());
-  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
-    const auto p = static_cast<std::size_t>(massless_pads_[j]);
-    delta0[j] = pads_[p].compression(q2_from(pad_eq_[p] - n1_));
-  }
-  q2_ = q2_from;
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) delta0[j] = massless_compression(j, q2_from);
+  Vector start = q2_from;
   // Each round commits only forward changes of a state machine (contact, crushing, unloading,
   // separation, stop), so the rounds end; the bound guards against a law that would not.
   const std::size_t max_rounds = 4 * massless_pads_.size() + 4;
   for (std::size_t round = 0;; ++round) {
     if (round == max_rounds)
       throw SolverError("the pads on massless nodes find no consistent state at t = " + std::to_string(t));
-    solve_pieces(q, delta0);
+    solve_pieces(q, start, delta0);
     orient_pieces(q, v, delta0);
     bool law_changed = false;
     for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
       const auto p = static_cast<std::size_t>(massless_pads_[j]);
       CushionPad& pad = pads_[p];
       const int e2 = pad_eq_[p] - n1_;
-      const double delta = pad.compression(q2_(e2));
-      const double vn = v2_(e2);
+      const double delta = massless_compression(j, q2_), vn = v2_(e2);
       CushionPad::Change change;
       if (pad.state() == PadState::free && pad.law() == CushionLaw::report) {
         // A node on its pad (or pushed into it by the jump) that moves into it: contact. At rest
@@ -174,11 +173,12 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
       delta0[j] = delta;
     }
     if (!law_changed) break;
+    start = q2_;  // the next round's jump begins where this one ended
   }
   // The pieces the integration goes on with: each committed state's own piece where it stands.
-  for (int p : massless_pads_) {
-    const auto i = static_cast<std::size_t>(p);
-    piece_[i] = pads_[i].affine(pads_[i].compression(q2_(pad_eq_[i] - n1_)));
+  for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    piece_[p] = pads_[p].affine(massless_compression(j, q2_));
   }
   factor_pieces();
   total_force(q, f_);
