@@ -270,15 +270,18 @@ TEST(Properties, Seed1088ReportCurveBelowItsStart) { EXPECT_TRUE(check_seed(1088
 //        was sampled at step ends only (adams steps long); now inside steps too, as on massed
 //        nodes (one solve of three columns a step).
 TEST(Properties, Seed924MasslessMaxCrushInsideSteps) { EXPECT_TRUE(check_seed(924).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 24 fail:
-//   energy balance between 1e-6 and 3e-6 (the target is 1e-7): 852, 1495, 1817, 1896, 1985, 2033,
-//        2355, 2471, 2505, 2862, 3619, 3814, 3866, 4525, 4878;
-//   bdf's stop time 6e-5 relative from adams' and erk's (which agree): 2360, 2370, 3909, 4570;
-//        4225 (max crush 2e-5); 2229 (erk's peak g of a falling node -0.988 against -1);
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 19 fail (the
+// energy terms exact functions of the motion, the pads' power in the error test):
+//   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is the numerical
+//        dissipation of the motion, falling with rtol): 852, 1495, 1736, 1896, 1985, 2033, 2355,
+//        2471, 2730, 3814; erk's: 2739;
+//   bdf's stop time or max crush 6e-5 relative from adams' and erk's (which agree): 2370, 3909,
+//        4570; 860, 1394 (max crush 1e-5);
 //   a pad on a massless node that gave out more than it stored: 2445 (an elastic pad that
 //        separates inside a jump: the contract's ½(F- + F+) dw books it more than its path),
 //        3771 (a report pad whose start lifts its node, which never comes back down: see
 //        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
+// Fixed by the exact ledger: 1817, 2505, 2862, 3619, 3866, 4525, 4878 (energy), 2360, 4225, 2229.
 TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 
 }  // namespace

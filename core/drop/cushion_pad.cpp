@@ -70,6 +70,30 @@ int CrushForce::segment(double delta) const {
   return k;
 }
 
+std::vector<double> CrushForce::breaks(double a, double b) const {
+  std::vector<double> x{a};
+  auto add = [&](double d) {
+    if (d > a && d < b) x.push_back(d);
+  };
+  if (curve.empty()) {
+    if (bottom_slope > 0) add(stroke);
+  } else {
+    add(0.0);  // below it the curve's first value holds
+    for (const auto& point : curve) add(point.first * thickness);
+  }
+  std::sort(x.begin(), x.end());
+  x.push_back(b);
+  return x;
+}
+
+double CrushForce::integral(double a, double b) const {
+  if (b < a) return -integral(b, a);
+  const std::vector<double> x = breaks(a, b);
+  double sum = 0;
+  for (std::size_t k = 1; k < x.size(); ++k) sum += 0.5 * ((*this)(x[k - 1]) + (*this)(x[k])) * (x[k] - x[k - 1]);
+  return sum;
+}
+
 CushionPad::CushionPad(const Model& model, int index) {
   const Cushion& c = model.cushions[static_cast<std::size_t>(index)];
   node_ = c.node;
@@ -115,19 +139,43 @@ double CushionPad::stored_energy(double delta) const {
 
 double CushionPad::force(double delta) const {
   if (on_envelope()) return envelope_(delta);
-  if (on_elastic_line()) return std::max(0.0, ke_ * (delta - c_));
+  if (on_elastic_line()) return capped(delta) ? envelope_(delta) : std::max(0.0, ke_ * (delta - c_));
   return 0.0;
+}
+
+double CushionPad::state_work(double d0, double d1) const {
+  if (on_envelope()) return envelope_.integral(d0, d1);
+  if (!on_elastic_line()) return 0.0;
+  if (d1 < d0) return -state_work(d1, d0);
+  // The integral of min(max(0, ke (delta - c)), F_env): both are linear between the envelope's
+  // breaks and c; where they cross inside such an interval, it is split there.
+  std::vector<double> x = envelope_.breaks(d0, d1);
+  if (c_ > d0 && c_ < d1) x.insert(std::upper_bound(x.begin(), x.end(), c_), c_);
+  auto line = [&](double d) { return std::max(0.0, ke_ * (d - c_)); };
+  if (massless_) return 0.5 * (line(d1) + line(d0)) * (std::max(d1, c_) - std::max(d0, c_));
+  double sum = 0;
+  for (std::size_t k = 1; k < x.size(); ++k) {
+    const double a = x[k - 1], b = x[k];
+    const double ga = line(a) - envelope_(a), gb = line(b) - envelope_(b);
+    if ((ga > 0) != (gb > 0) && ga != gb) {
+      const double m = a + ga / (ga - gb) * (b - a);
+      sum += 0.5 * (force(a) + force(m)) * (m - a) + 0.5 * (force(m) + force(b)) * (b - m);
+    } else {
+      sum += 0.5 * (force(a) + force(b)) * (b - a);
+    }
+  }
+  return sum;
 }
 
 double CushionPad::tangent(double delta) const {
   if (on_envelope()) return envelope_.slope(delta);
-  if (on_elastic_line()) return ke_;
+  if (on_elastic_line()) return capped(delta) ? envelope_.slope(delta) : ke_;
   return 0.0;
 }
 
 std::pair<double, double> CushionPad::affine(double delta) const {
-  if (on_elastic_line()) return {-ke_ * c_, ke_};
-  if (on_envelope()) {
+  if (on_elastic_line() && !capped(delta)) return {-ke_ * c_, ke_};
+  if (on_envelope() || on_elastic_line()) {
     const double slope = envelope_.slope(delta);
     return {envelope_(delta) - slope * delta, slope};
   }
@@ -160,6 +208,8 @@ LawPiece CushionPad::jump_piece(double delta0, double delta) const {
 }
 
 CushionPad::Change CushionPad::settle_after_jump(double t, double delta0, double delta, double v, double tol) {
+  book(delta0);  // the jump's own work is the caller's (set_work)
+  anchor_ = delta;
   const Change change = settle_jump_state(t, delta0, delta, v, tol);
   aim(delta);
   return change;
@@ -221,7 +271,7 @@ std::array<PadRoot, CushionPad::kRootsPerPad> CushionPad::watched() const {
   const R bottoming = stroke_ && !bottomed_ ? R::bottoming : R::none;
   if (state_ == PadState::free) return {R::contact, R::none, R::none};
   if (law_ == CushionLaw::report) {
-    if (on_envelope()) return {R::stop, bottoming, track_breaks_ ? R::envelope_break : R::none};
+    if (on_envelope()) return {R::stop, bottoming, massless_ ? R::envelope_break : R::none};
     return {R::none, R::none, R::none};  // off: the report's pad is done
   }
   if (on_elastic_line()) return {R::yield, R::separation, stop_time_ ? R::none : R::elastic_stop};
@@ -257,7 +307,7 @@ double CushionPad::root_function(PadRoot r, double delta, double v) const {
       // next break of the current compression would jump ahead as delta passed it, and the
       // root function would never change sign.
       const double b = break_aim_;
-      return std::isfinite(b) && (track_breaks_ || envelope_.slope(b) > ke_) ? delta - b : 1.0;
+      return std::isfinite(b) && (massless_ || envelope_.slope(b) > ke_) ? delta - b : 1.0;
     }
   }
   return 1.0;
@@ -282,6 +332,7 @@ CushionPad::Change CushionPad::start(double w, double v, double a) {
   // Clear of the ground, or touching it and leaving it (at rest: accelerating away from it). A
   // node at rest that accelerates into the pad is in contact: its contact root, exactly 0 at
   // t = 0, would never be seen rising through 0.
+  set_work(0.0, delta);
   if (delta < 0 || (delta == 0 && (v > 0 || (v == 0 && a >= 0)))) return std::nullopt;
   const PadState from = state_;
   if (law_ == CushionLaw::report) {
@@ -302,6 +353,7 @@ CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
 void CushionPad::aim(double delta) { break_aim_ = on_envelope() ? envelope_.next_break(delta) : kInf; }
 
 CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v) {
+  book(delta);
   const Change change = transition(r, t, delta, v);
   aim(delta);
   return change;

@@ -74,6 +74,12 @@ struct CrushForce {
   int segment(double delta) const;
   /// Whether delta lies below where a curve begins (beyond rounding).
   bool below_start(double delta) const;
+  /// a, the breaks of the force strictly between a and b, and b, in increasing order (a <= b):
+  /// F is linear between consecutive ones.
+  std::vector<double> breaks(double a, double b) const;
+  /// The work of the envelope from compression a to b, the integral of F over [a, b] (negative
+  /// for b < a): exact, by the trapezoid rule on each linear segment.
+  double integral(double a, double b) const;
 };
 
 /// One linear piece of a pad's force law, F = a + s delta, and which piece it is: kNone (no
@@ -108,8 +114,23 @@ class CushionPad {
   /// ½ F² / ke' with ke' the slope of the line it would unload along (ke on the elastic line,
   /// max(k, envelope slope) on the envelope); 0 for the rigid-plastic law `report` and when free.
   double stored_energy(double delta) const;
-  /// Upward force on the node for compression delta in the current state.
+  /// Upward force on the node for compression delta in the current state: the envelope on it,
+  /// min(max(0, ke (delta - c)), F_env(delta)) on the elastic line (the yield root moves the pad
+  /// onto the envelope where the line reaches it; the cap holds the law also where a step
+  /// grazes the envelope between two root checks; on a massless node the line's piece holds
+  /// until its root), 0 when free or off.
   double force(double delta) const;
+  /// Work the node has done on the pad, the integral of F d delta along its path, up to
+  /// compression delta in the current state. Exact: each state's force is a function of delta
+  /// alone, integrated in closed form from where the state began; each change books the work
+  /// up to where it happened.
+  double work(double delta) const { return work_ + state_work(anchor_, delta); }
+  /// Sets the work done up to compression delta in the current state (after a jump of a
+  /// massless node, whose work the caller counts on the quasi-static path).
+  void set_work(double work, double delta) {
+    work_ = work;
+    anchor_ = delta;
+  }
   /// dF/d delta in the current state (for the Newton matrix).
   double tangent(double delta) const;
   /// The force as F = A + s delta, exact on the current linear piece of the law around delta
@@ -123,8 +144,10 @@ class CushionPad {
   /// laws is continuous and non-decreasing for an envelope that does not soften, so the static
   /// problem of the massless DOFs with them has exactly one solution.
   LawPiece jump_piece(double delta0, double delta) const;
-  /// Makes every slope change of the envelope a root (for pads on massless nodes).
-  void track_breaks(bool on) { track_breaks_ = on; }
+  /// Marks the pad as one on a massless node: every slope change of the envelope is a root, and
+  /// its law holds piece by piece between roots (its line is not capped by the envelope between
+  /// them: the static problem is solved with the pieces the resolver chose).
+  void set_massless(bool on) { massless_ = on; }
   /// Whether the envelope ever softens (a decreasing piece).
   bool softening() const;
   /// Root functions for node displacement w and velocity v.
@@ -155,6 +178,10 @@ class CushionPad {
  private:
   // The root function of transition r at compression delta and node velocity v (1: cannot fire).
   double root_function(PadRoot r, double delta, double v) const;
+  // The integral of the current state's force from compression d0 to d1.
+  double state_work(double d0, double d1) const;
+  // Books the work up to compression delta in the current state, before a change there.
+  void book(double delta) { set_work(work(delta), delta); }
   // Applies transition r (PadRoot::none: nothing), then aims at the envelope's next break.
   Change apply(PadRoot r, double t, double delta, double v);
   Change transition(PadRoot r, double t, double delta, double v);
@@ -164,6 +191,8 @@ class CushionPad {
   void aim(double delta);
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
   bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
+  // On the elastic line, whether the envelope caps the line at delta.
+  bool capped(double delta) const { return !massless_ && ke_ * (delta - c_) > envelope_(delta); }
   PadState envelope_state() const { return bottomed_ ? PadState::bottomed : PadState::crushing; }
   // The state of a pad on its elastic line: `unloaded` once it has crushed (a permanent set or a
   // steeper line), `elastic` before.
@@ -179,8 +208,9 @@ class CushionPad {
   CrushForce envelope_;
   double k_ = 0, ke_ = 0, c_ = 0;  // elastic_plastic
   PadState state_ = PadState::free;
-  bool bottomed_ = false, track_breaks_ = false;
+  bool bottomed_ = false, massless_ = false;
   double frozen_crush_ = 0;
+  double work_ = 0, anchor_ = 0;  // work booked up to compression anchor_ (see work())
   double break_aim_ = std::numeric_limits<double>::infinity();
   std::optional<double> stop_time_;
 };

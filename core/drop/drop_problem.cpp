@@ -42,7 +42,7 @@ DropProblem::DropProblem(StructuralSystem& system)
       throw ModelError("cushions[" + std::to_string(p) + "].material",
                        "the crush curve of the pad on massless node " + std::to_string(pads_[p].node_id()) +
                            " softens somewhere: the static problem would have no unique solution; give the node mass");
-    pads_[p].track_breaks(true);
+    pads_[p].set_massless(true);
     massless_pads_.push_back(static_cast<int>(p));
   }
   const bool massless_pads = !massless_pads_.empty();
@@ -149,18 +149,13 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
   // A trial state of the integrator that overflows is its problem, not the model's: CVODE
   // retries the step smaller (core/error.hpp, RecoverableError).
   if (!std::isfinite(check_sum)) throw RecoverableError("the accelerations are not finite at this trial state");
-  // Powers: of gravity and loads, of the nodes on the pads, of damping.
-  const Eigen::Map<const Vector> vm(v, n1_);
-  double p_ext = f_const_.head(n1_).dot(vm);
-  if (n2_ > 0 && need_v2_) p_ext += f_const_.tail(n2_).dot(v2_);
-  ydot[external_work_index()] = p_ext;
-  ydot[damping_index()] = vm.dot(cv_);
+  // The powers of damping and of the nodes on their pads (pad_delta_ also for the Newton tangents).
+  ydot[damping_index()] = Eigen::Map<const Vector>(v, n1_).dot(cv_);
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
+    pad_delta_[p] = pads_[p].compression(eq < n1_ ? q[eq] : q2_(eq - n1_));
     const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
-    const double w = eq < n1_ ? q[eq] : q2_(eq - n1_);
-    pad_delta_[p] = pads_[p].compression(w);
-    ydot[pad_energy_index(static_cast<int>(p))] = -pads_[p].force(pad_delta_[p]) * vn;
+    ydot[pad_power_index(static_cast<int>(p))] = -pads_[p].force(pad_delta_[p]) * vn;
   }
 }
 
@@ -218,10 +213,13 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
     resolve_massless(0.0, y.data(), y.data() + n1_, Vector::Zero(n2_), free_accel.size() > 0 ? &a2 : nullptr, events);
     total_force(y.data(), f_);  // q2 (the resolver leaves it too, but there may be no massless pads)
     massless(y.data(), y.data() + n1_, f_, false);
-    y(external_work_index()) += 0.5 * f_const_.tail(n2_).dot(q2_);
+    start_ramp_work_ = 0.5 * f_const_.tail(n2_).dot(q2_);
     for (std::size_t p = 0; p < pads_.size(); ++p)
-      if (pad_eq_[p] >= n1_)
-        y(pad_energy_index(static_cast<int>(p))) -= 0.5 * pad_force(static_cast<int>(p), q2_(pad_eq_[p] - n1_)) * q2_(pad_eq_[p] - n1_);
+      if (pad_eq_[p] >= n1_) {
+        CushionPad& pad = pads_[p];
+        const double w = q2_(pad_eq_[p] - n1_), delta = pad.compression(w);
+        pad.set_work(0.5 * pad.force(delta) * (delta - pad.compression(0.0)), delta);
+      }
   }
   return y;
 }
@@ -235,9 +233,12 @@ DropProblem::BeforeEvent DropProblem::state_before_event(const double* q, const 
     before.f2 = f_.tail(n2_);
   }
   before.pad_force.resize(pads_.size());
+  before.pad_work.resize(pads_.size());
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
-    before.pad_force[p] = pad_force(static_cast<int>(p), eq < n1_ ? q[eq] : before.q2(eq - n1_));
+    const double delta = pads_[p].compression(eq < n1_ ? q[eq] : before.q2(eq - n1_));
+    before.pad_force[p] = pads_[p].force(delta);
+    before.pad_work[p] = pads_[p].work(delta);
   }
   return before;
 }
@@ -257,20 +258,19 @@ std::vector<PadEvent> DropProblem::apply_pad_roots(double t, const double* q, co
   return events;
 }
 
-void DropProblem::book_massless_jump(const double* q, const double* v, const BeforeEvent& before, double* y) {
+void DropProblem::book_massless_jump(const double* q, const double* v, const BeforeEvent& before) {
   total_force(q, f_);
   massless(q, v, f_, false);
-  const Vector dq2 = q2_ - before.q2;
-  y[external_work_index()] += f_const_.tail(n2_).dot(dq2);
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
     if (eq < n1_) continue;
-    const double after = pad_force(static_cast<int>(p), q2_(eq - n1_));
-    y[pad_energy_index(static_cast<int>(p))] -= 0.5 * (before.pad_force[p] + after) * dq2(eq - n1_);
+    CushionPad& pad = pads_[p];
+    const double delta0 = pad.compression(before.q2(eq - n1_)), delta = pad.compression(q2_(eq - n1_));
+    pad.set_work(before.pad_work[p] + 0.5 * (before.pad_force[p] + pad.force(delta)) * (delta - delta0), delta);
   }
 }
 
-std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* roots_found) {
+std::vector<PadEvent> DropProblem::handle_roots(double t, const double* y, const int* roots_found) {
   const double* q = y;
   const double* v = y + n1_;
   const BeforeEvent before = state_before_event(q, v);
@@ -278,7 +278,7 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, double* y, const int* 
   // Every root (also a change of slope without an event) re-resolves the massless pads together.
   if (n2_ > 0) resolve_massless(t, q, v, before.q2, nullptr, events);
   // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
-  if (n2_ > 0 && !events.empty()) book_massless_jump(q, v, before, y);
+  if (n2_ > 0 && !events.empty()) book_massless_jump(q, v, before);
   return events;
 }
 
@@ -323,6 +323,13 @@ void DropProblem::massless_displacements(const double* const* y, int count, Eige
 double DropProblem::kinetic_energy(const double* y) const {
   const Eigen::Map<const Vector> v(y + n1_, n1_);
   return 0.5 * v.dot(m_.cwiseProduct(v));
+}
+
+double DropProblem::external_work(const Vector& u) const { return f_const_.dot(u) - start_ramp_work_; }
+
+double DropProblem::pad_work(int p, const Vector& u) const {
+  const CushionPad& pad = pads_[static_cast<std::size_t>(p)];
+  return pad.work(pad.compression(u(pad_eq_[static_cast<std::size_t>(p)])));
 }
 
 double DropProblem::strain_energy(const Vector& u) const {

@@ -10,10 +10,16 @@
 // One two-column CHOLMOD solve per right-hand side gives both, and with them
 //   K* q - F* = K11 q + K12 q2 - f1,      K* v = K11 v + K12 v2.
 //
-// State y = [q (n1), v (n1), E_ext, E_damp, E_pad per pad]: the energy states integrate the
-// power of gravity and loads, of damping, and of each node on its pad, so that the balance
-// KE0 + E_ext = KE + SE + sum E_pad + E_damp measures the integration. Where a force on a massless
-// DOF steps, the jump of q2 is counted on the quasi-static path, 1/2 (F- + F+) dw.
+// State y = [q (n1), v (n1), E_damp, P_pad per pad]. E_damp integrates the power of damping. The
+// other terms of the balance KE0 + E_ext = KE + SE + sum E_pad + E_damp are exact functions of
+// the state: the loads are constant, so E_ext = f . u (less the ramp of the start's jump), and
+// each pad's force is a function of its compression on each state of its law, so its work E_pad
+// is the closed-form integral (CushionPad::work). The balance then measures the integration of
+// the motion itself, not of quadratures. P_pad integrates each pad's power too, but only for the
+// integrator's error test: held to a tenth of rtol, it makes the steps resolve the work of every
+// pad (on the examples it lowers the balance error by a third to a half at the same rtol). Where
+// a force on a massless DOF steps, the jump of q2 is counted on the quasi-static path,
+// 1/2 (F- + F+) dw.
 //
 // Pads on massless nodes enter the static problem: on each linear piece of its law a pad acts as
 // F = A + s delta, so K22' = K22 + diag(s) and the constants A join f2; every change of piece is
@@ -66,20 +72,20 @@ class DropProblem final : public OdeSystem {
  public:
   explicit DropProblem(StructuralSystem& system);
 
-  int size() const override { return 2 * n1_ + 2 + static_cast<int>(pads_.size()); }
+  int size() const override { return 2 * n1_ + 1 + static_cast<int>(pads_.size()); }
   int n1() const { return n1_; }
-  // Positions of the energy states in y.
-  int external_work_index() const { return 2 * n1_; }
-  int damping_index() const { return 2 * n1_ + 1; }
-  int pad_energy_index(int p) const { return 2 * n1_ + 2 + p; }
+  /// Positions of the damping energy and of pad p's integrated work (error control only) in y.
+  int damping_index() const { return 2 * n1_; }
+  int pad_power_index(int p) const { return 2 * n1_ + 1 + p; }
   void rhs(double t, const double* y, double* ydot) override;
   int root_count() const override { return static_cast<int>(pads_.size()) * CushionPad::kRootsPerPad; }
   void roots(double t, const double* y, double* g) override;
   bool newton_setup(double gamma) override;
   void newton_solve(const double* b, double* x) override;
   bool newton_solve_iterative(double gamma, const double* b, double* x) override;
-  /// The energy states are kept to a tenth of rtol (kEnergyToleranceFactor): the balance they
-  /// close is the run's measure of its own accuracy.
+  /// The energy states are kept to a tenth of rtol (kEnergyToleranceFactor): the balance the
+  /// damping energy closes is the run's measure of its own accuracy, and the pads' integrated
+  /// work keeps the steps resolving it.
   double tolerance_factor(int i) const override { return i < 2 * n1_ ? 1.0 : kEnergyToleranceFactor; }
   static constexpr double kEnergyToleranceFactor = 0.1;
 
@@ -96,9 +102,9 @@ class DropProblem final : public OdeSystem {
 
   /// State at t = 0 (pads in contact start; massless DOFs jump to equilibrium) and its events.
   Vector start(std::vector<PadEvent>& events);
-  /// Applies the state changes of the roots found at (t, y); updates the energy states in y for
-  /// jumps of massless DOFs. Returns the events (none when every root was spurious).
-  std::vector<PadEvent> handle_roots(double t, double* y, const int* roots_found);
+  /// Applies the state changes of the roots found at (t, y); books the work of jumps of massless
+  /// DOFs. Returns the events (none when every root was spurious).
+  std::vector<PadEvent> handle_roots(double t, const double* y, const int* roots_found);
   /// Whether root k (of root_count()) is now a pad's stop on its envelope (CushionPad::stop_slot).
   bool stop_root(int k) const {
     return pads_[static_cast<std::size_t>(k / CushionPad::kRootsPerPad)].stop_slot(k % CushionPad::kRootsPerPad);
@@ -119,6 +125,10 @@ class DropProblem final : public OdeSystem {
   double pad_force(int p, double w) const { return pads_[static_cast<std::size_t>(p)].force(pads_[static_cast<std::size_t>(p)].compression(w)); }
 
   double kinetic_energy(const double* y) const;
+  /// Work of gravity and the loads up to displacements u (every active DOF).
+  double external_work(const Vector& u) const;
+  /// Work node p's node has done on its pad up to displacements u (every active DOF).
+  double pad_work(int p, const Vector& u) const;
   /// Strain energy 1/2 uᵀ K u of the whole structure for displacements u (every active DOF).
   double strain_energy(const Vector& u) const;
   double initial_kinetic_energy() const { return initial_kinetic_; }
@@ -167,12 +177,12 @@ class DropProblem final : public OdeSystem {
   // changes of every rising root; the work of the massless DOFs' jump, 1/2 (F- + F+) dw.
   struct BeforeEvent {
     Vector q2, f2;
-    std::vector<double> pad_force;
+    std::vector<double> pad_force, pad_work;
   };
   BeforeEvent state_before_event(const double* q, const double* v);
   std::vector<PadEvent> apply_pad_roots(double t, const double* q, const double* v, const BeforeEvent& before,
                                         const int* roots_found);
-  void book_massless_jump(const double* q, const double* v, const BeforeEvent& before, double* y);
+  void book_massless_jump(const double* q, const double* v, const BeforeEvent& before);
 
   // The Newton system's coefficients: a = 1 + gamma alpha, c = gamma beta + gamma².
   struct NewtonCoefficients {
@@ -204,6 +214,7 @@ class DropProblem final : public OdeSystem {
   double contact_tol_ = 0;                            // length within which a contact point is met
   bool need_v2_;
   double initial_kinetic_ = 0;
+  double start_ramp_work_ = 0;  // f2 . q2(0+) / 2: the loads on massless DOFs ramp up in the start's jump
 
   // Scratch (this object is not thread-safe).
   Vector f_, q2_, v2_, r1_, kv_, cv_;

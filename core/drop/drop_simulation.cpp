@@ -176,11 +176,11 @@ class DropRun {
     en.initial = problem_.initial_kinetic_energy();
     en.kinetic = problem_.kinetic_energy(y_.data());
     en.strain = problem_.strain_energy(track_.last_displacements());
-    en.external_work = y_(problem_.external_work_index());
+    en.external_work = problem_.external_work(track_.last_displacements());
     en.damping = y_(problem_.damping_index());
     std::vector<PadSummary>& pads = track_.pads();
     for (std::size_t i = 0; i < pads.size(); ++i) {
-      pads[i].energy = y_(problem_.pad_energy_index(static_cast<int>(i)));
+      pads[i].energy = problem_.pad_work(static_cast<int>(i), track_.last_displacements());
       pads[i].stop_time = problem_.pads()[i].stop_time();
       const CushionPad& pad = problem_.pads()[i];
       pads[i].stored = pad.stored_energy(pad.compression(track_.last_displacements()(problem_.pad_equation(static_cast<int>(i)))));
