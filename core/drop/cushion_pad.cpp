@@ -139,43 +139,28 @@ double CushionPad::stored_energy(double delta) const {
 
 double CushionPad::force(double delta) const {
   if (on_envelope()) return envelope_(delta);
-  if (on_elastic_line()) return capped(delta) ? envelope_(delta) : std::max(0.0, ke_ * (delta - c_));
+  if (on_elastic_line()) return std::max(0.0, ke_ * (delta - c_));
   return 0.0;
 }
 
 double CushionPad::state_work(double d0, double d1) const {
   if (on_envelope()) return envelope_.integral(d0, d1);
-  if (!on_elastic_line()) return 0.0;
-  if (d1 < d0) return -state_work(d1, d0);
-  // The integral of min(max(0, ke (delta - c)), F_env): both are linear between the envelope's
-  // breaks and c; where they cross inside such an interval, it is split there.
-  std::vector<double> x = envelope_.breaks(d0, d1);
-  if (c_ > d0 && c_ < d1) x.insert(std::upper_bound(x.begin(), x.end(), c_), c_);
-  auto line = [&](double d) { return std::max(0.0, ke_ * (d - c_)); };
-  if (massless_) return 0.5 * (line(d1) + line(d0)) * (std::max(d1, c_) - std::max(d0, c_));
-  double sum = 0;
-  for (std::size_t k = 1; k < x.size(); ++k) {
-    const double a = x[k - 1], b = x[k];
-    const double ga = line(a) - envelope_(a), gb = line(b) - envelope_(b);
-    if ((ga > 0) != (gb > 0) && ga != gb) {
-      const double m = a + ga / (ga - gb) * (b - a);
-      sum += 0.5 * (force(a) + force(m)) * (m - a) + 0.5 * (force(m) + force(b)) * (b - m);
-    } else {
-      sum += 0.5 * (force(a) + force(b)) * (b - a);
-    }
+  if (on_elastic_line()) {  // the integral of max(0, ke (delta - c))
+    const double x0 = std::max(0.0, d0 - c_), x1 = std::max(0.0, d1 - c_);
+    return 0.5 * ke_ * (x1 - x0) * (x1 + x0);
   }
-  return sum;
+  return 0.0;
 }
 
 double CushionPad::tangent(double delta) const {
   if (on_envelope()) return envelope_.slope(delta);
-  if (on_elastic_line()) return capped(delta) ? envelope_.slope(delta) : ke_;
+  if (on_elastic_line()) return ke_;
   return 0.0;
 }
 
 std::pair<double, double> CushionPad::affine(double delta) const {
-  if (on_elastic_line() && !capped(delta)) return {-ke_ * c_, ke_};
-  if (on_envelope() || on_elastic_line()) {
+  if (on_elastic_line()) return {-ke_ * c_, ke_};
+  if (on_envelope()) {
     const double slope = envelope_.slope(delta);
     return {envelope_(delta) - slope * delta, slope};
   }

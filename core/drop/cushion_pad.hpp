@@ -115,10 +115,9 @@ class CushionPad {
   /// max(k, envelope slope) on the envelope); 0 for the rigid-plastic law `report` and when free.
   double stored_energy(double delta) const;
   /// Upward force on the node for compression delta in the current state: the envelope on it,
-  /// min(max(0, ke (delta - c)), F_env(delta)) on the elastic line (the yield root moves the pad
-  /// onto the envelope where the line reaches it; the cap holds the law also where a step
-  /// grazes the envelope between two root checks; on a massless node the line's piece holds
-  /// until its root), 0 when free or off.
+  /// max(0, ke (delta - c)) on the elastic line (the yield root moves the pad onto the envelope
+  /// where the line reaches it: the right-hand side goes on smoothly past a root until it is
+  /// handled), 0 when free or off.
   double force(double delta) const;
   /// Work the node has done on the pad, the integral of F d delta along its path, up to
   /// compression delta in the current state. Exact: each state's force is a function of delta
@@ -144,9 +143,7 @@ class CushionPad {
   /// laws is continuous and non-decreasing for an envelope that does not soften, so the static
   /// problem of the massless DOFs with them has exactly one solution.
   LawPiece jump_piece(double delta0, double delta) const;
-  /// Marks the pad as one on a massless node: every slope change of the envelope is a root, and
-  /// its law holds piece by piece between roots (its line is not capped by the envelope between
-  /// them: the static problem is solved with the pieces the resolver chose).
+  /// Marks the pad as one on a massless node: every slope change of the envelope is a root.
   void set_massless(bool on) { massless_ = on; }
   /// Whether the envelope ever softens (a decreasing piece).
   bool softening() const;
@@ -191,8 +188,6 @@ class CushionPad {
   void aim(double delta);
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
   bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
-  // On the elastic line, whether the envelope caps the line at delta.
-  bool capped(double delta) const { return !massless_ && ke_ * (delta - c_) > envelope_(delta); }
   PadState envelope_state() const { return bottomed_ ? PadState::bottomed : PadState::crushing; }
   // The state of a pad on its elastic line: `unloaded` once it has crushed (a permanent set or a
   // steeper line), `elastic` before.

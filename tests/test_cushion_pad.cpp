@@ -1,0 +1,79 @@
+// The pad's work ledger (CushionPad::work, CrushForce::integral) against independent numbers:
+// a fine midpoint sum of the force, and the closed-form work of the elastic-plastic cycle
+// (elastic triangle, plateau rectangle, elastic energy given back on unloading).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/drop/cushion_pad.hpp"
+#include "io/model_reader.hpp"
+
+namespace dropgrid {
+namespace {
+
+// A 4 in² pad, 3 in thick, k = E A / T = 1500 x 4 / 3 = 2000 lb/in, on node 1; `material` is
+// the body of the material's entry.
+CushionPad make_pad(const std::string& material) {
+  const std::string text = "units: ips\nnodes: {1: [0, 0]}\nmasses: [{node: 1, weight: 20}]\n"
+                           "cushion_materials:\n  foam: " + material +
+                           "\ncushions: [{node: 1, material: foam, area: 4, thickness: 3}]\n"
+                           "drop: {height: 18}\nanalysis: {t_end: 0.1, output_interval: 0.001, cushion_law: elastic_plastic}\n";
+  const LoadedModel l = read_model_text(text, "pad.yaml");
+  return CushionPad(l.model, 0);
+}
+
+// The integral of f over [a, b] by the midpoint rule on n intervals: for a piecewise linear f
+// with a few breaks its error is at most (breaks) x (b - a) / n x (jump of slope) x h / 8.
+template <class F>
+double midpoint(F f, double a, double b, int n) {
+  const double h = (b - a) / n;
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += f(a + (i + 0.5) * h);
+  return s * h;
+}
+
+TEST(CrushForce, IntegralIsExactOverEveryBreak) {
+  CrushForce env;
+  env.area = 4;
+  env.thickness = 3;
+  env.curve = {{0.0, 10.0}, {0.05, 60.0}, {0.3, 55.0}, {0.7, 70.0}, {0.8, 300.0}};
+  // From below the curve's start (its first value holds) to past its last point (extended).
+  const double a = -0.2, b = 2.7;
+  const double reference = midpoint([&](double d) { return env(d); }, a, b, 2000000);
+  // Midpoint error: 5 breaks, h = 1.45e-6, slope jumps up to ~9e3 lb/in: below 1e-8 lb in.
+  EXPECT_NEAR(env.integral(a, b), reference, 1e-8 * std::abs(reference));
+  EXPECT_DOUBLE_EQ(env.integral(b, a), -env.integral(a, b));
+  EXPECT_NEAR(env.integral(0.4, 0.5), 0.5 * (env(0.4) + env(0.5)) * 0.1, 1e-12);  // one segment: the trapezoid
+
+  CrushForce plateau;  // 260 lb up to the stroke 2.7, then 2000 lb/in more
+  plateau.constant = 260;
+  plateau.stroke = 2.7;
+  plateau.bottom_slope = 2000;
+  // Closed form: 260 x 3 + 2000 x 0.3² / 2.
+  EXPECT_NEAR(plateau.integral(0, 3.0), 260 * 3.0 + 0.5 * 2000 * 0.09, 1e-9);
+}
+
+TEST(CushionPad, WorkOverAnElasticPlasticCycleIsClosedForm) {
+  CushionPad pad = make_pad("{stress: 65, modulus: 1500, densification_strain: 0.9}");
+  const double k = 2000, f = 260, dy = f / k;  // yield at 0.13 in
+  ASSERT_TRUE(pad.start(0.0, -100.0, 0.0));    // touching, moving in: on the elastic line
+  EXPECT_EQ(pad.state(), PadState::elastic);
+  EXPECT_NEAR(pad.work(0.1), 0.5 * k * 0.01, 1e-12);  // the triangle ½ k δ²
+  ASSERT_TRUE(pad.on_root(0, 0.001, -dy, -90.0));     // slot 0: yield
+  EXPECT_EQ(pad.state(), PadState::crushing);
+  const double d1 = 1.5;
+  const double loaded = 0.5 * f * dy + f * (d1 - dy);  // triangle and plateau
+  EXPECT_NEAR(pad.work(d1), loaded, 1e-9);
+  ASSERT_TRUE(pad.on_root(0, 0.01, -d1, 0.0));  // slot 0: unload, ke = k, c = d1 - F / k
+  EXPECT_EQ(pad.state(), PadState::unloaded);
+  EXPECT_NEAR(pad.stored_energy(d1), 0.5 * f * f / k, 1e-9);
+  const double c = d1 - dy;
+  // Unloading to separation gives back exactly what the line stored: what is left was crushed.
+  EXPECT_NEAR(pad.work(c), loaded - 0.5 * f * f / k, 1e-9);
+  EXPECT_NEAR(pad.work(c), f * (d1 - dy), 1e-9);
+  EXPECT_NEAR(pad.work(c - 0.5), pad.work(c), 1e-15);  // below c the line does not pull
+}
+
+}  // namespace
+}  // namespace dropgrid
