@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/drop/event_window.hpp"
 #include "core/error.hpp"
@@ -112,7 +113,70 @@ class DropRun {
     emit_rows_inside(integ, t_prev, change);
     sample_step(integ, t_prev);
     if (observer_.step) observer_.step(t_);
-    if (change) restart_at_event(integ, found);
+    if (change) restart_at_event(integ, r == StepResult::root && integ.refines_roots() ? refine_root(integ, t_prev, found) : found);
+  }
+
+  // A root found inside an erk step: its state is taken from the method's own steps from the
+  // step's start (TimeIntegrator::integrate_to), not from the cubic dense output, and its time
+  // is located again on them, so that the roots found are just past zero there as they were on
+  // the interpolant (a state a little before the crossing would apply a change too early: a
+  // pad would unload still moving down and yield again at once). Regula falsi (Illinois) on
+  // the largest of the roots found, bracketed by the step's start and end, to ARKODE's own
+  // root tolerance; each evaluation is one step. Returns the roots that crossed by the time
+  // found: those below zero at the step's start and at or above it there (another root may
+  // cross first on the steps than on the interpolant, or later), and those given that did not
+  // start the step below zero (an event window's pending ones).
+  std::vector<int> refine_root(TimeIntegrator& integ, double t_prev, const std::vector<int>& found) {
+    const double t_end = integ.internal_time();
+    std::vector<double> g(static_cast<std::size_t>(problem_.root_count()));
+    problem_.roots(t_prev, y0_.data(), g.data());
+    const std::vector<double> g0 = g;
+    std::vector<std::size_t> watch;
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (found[k] > 0 && g[k] < 0) watch.push_back(k);
+    auto largest = [&](double t, const Vector& y) {
+      problem_.roots(t, y.data(), g.data());
+      double m = -std::numeric_limits<double>::infinity();
+      for (std::size_t k : watch) m = std::max(m, g[k]);
+      return m;
+    };
+    Vector yb(y_.size());
+    integ.dense(t_end, 0, yb);  // the step's end, exact (before integrate_to restarts)
+    double a = t_prev, b = t_end, ga = largest(t_prev, y0_), gb = largest(t_end, yb);
+    if (watch.empty() || !(ga < 0) || !(gb >= 0)) {  // nothing to bracket: the state alone
+      integ.integrate_to(t_prev, y0_, t_, y_);
+      problem_.rhs(t_, y_.data(), ydot_.data());
+      return found;
+    }
+    const double tol = 100 * std::numeric_limits<double>::epsilon() * (std::abs(t_end) + (t_end - t_prev));
+    Vector ym(y_.size());
+    double t = t_;  // ARKODE's root on the interpolant: the first trial
+    int side = 0;   // Illinois: which end was kept last
+    for (int iter = 0; iter < 30 && b - a > tol; ++iter) {
+      t = std::clamp(t, a + 0.5 * tol, b - 0.5 * tol);
+      integ.integrate_to(t_prev, y0_, t, ym);
+      const double gm = largest(t, ym);
+      if (gm >= 0) {
+        b = t;
+        gb = gm;
+        yb = ym;
+        if (side == -1) ga *= 0.5;
+        side = -1;
+      } else {
+        a = t;
+        ga = gm;
+        if (side == 1) gb *= 0.5;
+        side = 1;
+      }
+      t = b - gb * (b - a) / (gb - ga);
+    }
+    t_ = b;
+    y_ = yb;
+    problem_.rhs(t_, y_.data(), ydot_.data());
+    problem_.roots(t_, y_.data(), g.data());
+    std::vector<int> crossed(found.size(), 0);
+    for (std::size_t k = 0; k < found.size(); ++k) crossed[k] = g0[k] < 0 ? (g[k] >= 0 ? 1 : 0) : found[k];
+    return crossed;
   }
 
   // Rows strictly inside the step (and at its end unless an event happens there: those rows

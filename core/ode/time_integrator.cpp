@@ -239,13 +239,24 @@ struct TimeIntegrator::Impl {
       // looks inside (measured on M37: 10.6 instead of 6.3 per step); the cubic's error,
       // about (h omega)^4 / 384 of the fastest mode's amplitude, is below that of sampling
       // peaks at three points per step.
+      // The state at a root is therefore not taken from it: TimeIntegrator::integrate_to.
       check(ERKStepSetInterpolantDegree(mem, 3), "ERKStepSetInterpolantDegree");
-      if (nroots > 0) {
-        check(ERKStepRootInit(mem, nroots, roots), "ERKStepRootInit");
-        check(ERKStepSetRootDirection(mem, directions.data()), "ERKStepSetRootDirection");
-        check(ERKStepSetNoInactiveRootWarn(mem), "ERKStepSetNoInactiveRootWarn");
-      }
+      erk_root_finding(true);
     }
+  }
+
+  // Turns ARKODE's root-finding on (rising crossings only) or off.
+  void erk_root_finding(bool on) {
+    const int nroots = system->root_count();
+    if (nroots == 0) return;
+    if (!on) {
+      check(ERKStepRootInit(mem, 0, nullptr), "ERKStepRootInit");
+      return;
+    }
+    std::vector<int> directions(static_cast<std::size_t>(nroots), 1);
+    check(ERKStepRootInit(mem, nroots, roots), "ERKStepRootInit");
+    check(ERKStepSetRootDirection(mem, directions.data()), "ERKStepSetRootDirection");
+    check(ERKStepSetNoInactiveRootWarn(mem), "ERKStepSetNoInactiveRootWarn");
   }
 
   ~Impl() {
@@ -304,6 +315,24 @@ void TimeIntegrator::reinit(double t, const Vector& y) {
   }
   if (!impl_->cvode && impl_->options.method == Integrator::rk4)
     impl_->check(ERKStepSetFixedStep(impl_->mem, *impl_->options.h), "ERKStepSetFixedStep");
+}
+
+bool TimeIntegrator::refines_roots() const { return !impl_->cvode && impl_->options.method == Integrator::erk; }
+
+bool TimeIntegrator::integrate_to(double t0, const Vector& y0, double t1, Vector& y) {
+  if (!refines_roots() || !(t1 > t0)) return false;
+  reinit(t0, y0);
+  impl_->erk_root_finding(false);
+  impl_->check(ERKStepSetStopTime(impl_->mem, t1), "ERKStepSetStopTime");
+  // One step, as a rule: the step from t0 that found the root passed the error test and was longer.
+  impl_->check(ERKStepSetInitStep(impl_->mem, t1 - t0), "ERKStepSetInitStep");
+  realtype tr = t0;
+  impl_->check(ERKStepEvolve(impl_->mem, t1, impl_->y, &tr, ARK_NORMAL), "ARKODE step");
+  std::memcpy(y.data(), N_VGetArrayPointer_Serial(impl_->y), sizeof(double) * static_cast<std::size_t>(y.size()));
+  impl_->check(ERKStepSetInitStep(impl_->mem, 0.0), "ERKStepSetInitStep");  // restarts estimate their own
+  impl_->erk_root_finding(true);
+  impl_->check(ERKStepSetStopTime(impl_->mem, impl_->t_stop), "ERKStepSetStopTime");
+  return true;
 }
 
 StepResult TimeIntegrator::step(double& t, Vector& y) {

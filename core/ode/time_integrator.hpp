@@ -64,6 +64,16 @@ class TimeIntegrator {
   /// Takes one internal step; t and y become its end, or the root, or t_stop. Throws SolverError
   /// with SUNDIALS's reason when the step fails.
   StepResult step(double& t, Vector& y);
+  /// The state at t1 integrated from (t0, y0) with the method itself, without root-finding,
+  /// for a root at t1 found inside a step from (t0, y0): `erk`'s dense output is a cubic, of
+  /// lower order than its steps, and a restart from the cubic's state at a root carries the
+  /// cubic's error into the rest of the run (random model seed 374: its energy balance 3.5e-6
+  /// against 3e-8). Returns false, touching nothing, for the other methods (CVODE's
+  /// interpolant is of the order of its steps; rk4 keeps its fixed step). The caller restarts
+  /// at (t1, y) with reinit.
+  bool integrate_to(double t0, const Vector& y0, double t1, Vector& y);
+  /// Whether integrate_to refines the states at roots (adaptive erk).
+  bool refines_roots() const;
   /// k-th derivative (k = 0, 1) of the interpolant at t inside the last step.
   void dense(double t, int k, Vector& out);
   /// Which root functions crossed at the last root (+1 rising, -1 falling, 0 none).
