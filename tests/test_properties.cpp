@@ -187,20 +187,12 @@ std::pair<std::uint64_t, std::uint64_t> seed_range() {
   return {1, 200};
 }
 
-// Seeds that fail for a reason still open (issue 20), each with a DISABLED_ test of its own
-// below: the sweep prints them but does not fail on them. The campaign script lists them too.
-bool known_open(std::uint64_t seed) { return seed == 162; }
-
 TEST(Properties, InvariantsHoldOnRandomModels) {
   const auto [first, count] = seed_range();
   int failed = 0;
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
     const std::vector<std::string> problems = check_seed(seed);
     if (problems.empty()) continue;
-    if (known_open(seed) && !std::getenv("DROPGRID_PROPERTY_SEEDS")) {
-      std::printf("open seed %llu (a DISABLED_ test): %s\n", static_cast<unsigned long long>(seed), problems[0].c_str());
-      continue;
-    }
     ++failed;
     std::string text;
     for (const std::string& p : problems) text += "\n  " + p;
@@ -278,27 +270,29 @@ TEST(Properties, Seed1088ReportCurveBelowItsStart) { EXPECT_TRUE(check_seed(1088
 //        was sampled at step ends only (adams steps long); now inside steps too, as on massed
 //        nodes (one solve of three columns a step).
 TEST(Properties, Seed924MasslessMaxCrushInsideSteps) { EXPECT_TRUE(check_seed(924).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 19 fail (the
-// energy terms exact functions of the motion, the pads' power in the error test):
-//   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is the numerical
-//        dissipation of the motion, falling with rtol): 852, 1495, 1736, 1896, 1985, 2033, 2355,
-//        2471, 2730, 3814; erk's: 2739;
-//   bdf's stop time or max crush 6e-5 relative from adams' and erk's (which agree): 2370, 3909,
-//        4570; 860, 1394 (max crush 1e-5);
+//   162  adams: a reloading pad's elastic line rose above its envelope and fell back within one
+//        step (a graze: its yield root changed sign twice between the integrator's root checks
+//        at the ends of steps); the row inside that step showed the line 7e-5 above the
+//        envelope. The root functions are now looked at in the middle of every step too.
+TEST(Properties, Seed162GrazeOfTheEnvelopeInsideAStep) { EXPECT_TRUE(check_seed(162).empty()); }
+//   374  erk: a restart from the cubic dense output's state at a separation carried its error
+//        into the run (energy balance 3.5e-6); the state at a root now comes from erk's steps.
+TEST(Properties, Seed374ErkStateAtARootFromItsSteps) { EXPECT_TRUE(check_seed(374).empty()); }
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 18 fail:
+//   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
+//        dissipation of the motion, falling only as rtol^0.5): 852, 1495, 1736, 1896, 1985,
+//        2033, 2355, 2471, 2730, 3814; adams': 2817;
+//   bdf's stop time or max crush 1e-5 relative from adams' and erk's (which agree; bdf's own
+//        converge to theirs as rtol falls: seed 2370 at 1e-8, 1e-9, 1e-10: 1.9e-7, 3.4e-8,
+//        1.0e-8 s off): 2370, 3909, 4570; 1394;
 //   a pad on a massless node that gave out more than it stored: 2445 (an elastic pad that
 //        separates inside a jump: the contract's ½(F- + F+) dw books it more than its path),
 //        3771 (a report pad whose start lifts its node, which never comes back down: see
 //        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
-// Fixed by the exact ledger: 1817, 2505, 2862, 3619, 3866, 4525, 4878 (energy), 2360, 4225, 2229.
+// Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
+// steps and grazes found inside steps: 1817, 2505, 2862, 3619, 3866, 4525, 4878 (energy), 2360,
+// 4225, 2229.
 TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
-//   162  adams: a reloading pad's elastic line rose above its envelope and fell back within one
-//        step (a graze: its yield root changed sign twice between two root checks, so it was
-//        not seen); the row written inside that step shows the line's force 7e-5 above the
-//        envelope. Capping the line by the envelope in the right-hand side is what the contract
-//        writes, but it puts an unlocated kink into the step that holds the root (platform
-//        example, erk at rtol 1e-9: balance 6e-8 against 2e-9 without): the fix is to look for
-//        such grazes inside steps (the dense output at the step's midpoint), not yet done.
-TEST(Properties, DISABLED_Seed162GrazeOfTheEnvelopeInsideAStep) { EXPECT_TRUE(check_seed(162).empty()); }
 
 }  // namespace
 }  // namespace dropgrid

@@ -108,12 +108,69 @@ class DropRun {
     y0_ = y_;
     yd0_ = ydot_;
     const StepResult r = integ.step(t_, y_);
-    const std::vector<int> found = window.roots_to_apply(r, t_);
+    std::vector<int> found = window.roots_to_apply(r, t_);
+    bool inside = r == StepResult::root;  // a root inside the step: t_hi brackets it
+    double t_hi = inside ? integ.internal_time() : t_;
+    if (found.empty() && r == StepResult::step && find_graze(integ, t_prev, found, t_hi)) inside = true;
     const bool change = !found.empty();
     emit_rows_inside(integ, t_prev, change);
     sample_step(integ, t_prev);
     if (observer_.step) observer_.step(t_);
-    if (change) restart_at_event(integ, r == StepResult::root && integ.refines_roots() ? refine_root(integ, t_prev, found) : found);
+    if (change) {
+      g_end_valid_ = false;
+      restart_at_event(integ, inside && integ.refines_roots() ? refine_root(integ, t_prev, t_hi, found) : found);
+    }
+  }
+
+  // A root function that rises through zero and falls back inside one step changes sign twice
+  // between the integrator's root checks, which see only the ends of steps: a graze (a pad's
+  // elastic line touching its envelope and leaving it again within an adams step, random seed
+  // 162). The root functions are looked at in the middle of the step too: one below zero at
+  // both ends and at or above it there crossed inside. Its first crossing is located on the
+  // dense output by bisection and is the step's end and its root, as if the integrator had
+  // found it (t_hi: the bracket's end). Returns whether there was one.
+  bool find_graze(TimeIntegrator& integ, double t_prev, std::vector<int>& found, double& t_hi) {
+    const auto n = static_cast<std::size_t>(problem_.root_count());
+    if (n == 0 || !(t_ - t_prev > 1e-6 * an_.output_interval)) return false;
+    if (!g_end_valid_ || g_end_t_ != t_prev) {
+      g_start_.resize(n);
+      problem_.roots(t_prev, y0_.data(), g_start_.data());
+    } else {
+      g_start_ = g_end_;
+    }
+    g_end_.resize(n);
+    problem_.roots(t_, y_.data(), g_end_.data());
+    g_end_valid_ = true;
+    g_end_t_ = t_;
+    const double tm = 0.5 * (t_prev + t_);
+    integ.dense(tm, 0, ys_);
+    std::vector<double> g(n);
+    problem_.roots(tm, ys_.data(), g.data());
+    std::vector<std::size_t> grazed;
+    for (std::size_t k = 0; k < n; ++k)
+      if (g_start_[k] < 0 && g_end_[k] < 0 && g[k] >= 0) grazed.push_back(k);
+    if (grazed.empty()) return false;
+    auto largest = [&](double t) {
+      integ.dense(t, 0, ys_);
+      problem_.roots(t, ys_.data(), g.data());
+      double m = -std::numeric_limits<double>::infinity();
+      for (std::size_t k : grazed) m = std::max(m, g[k]);
+      return m;
+    };
+    const double tol = 100 * std::numeric_limits<double>::epsilon() * (std::abs(t_) + (t_ - t_prev));
+    double a = t_prev, b = tm;
+    while (b - a > tol) {
+      const double c = 0.5 * (a + b);
+      (largest(c) >= 0 ? b : a) = c;
+    }
+    integ.dense(b, 0, y_);
+    problem_.roots(b, y_.data(), g.data());
+    found.assign(n, 0);
+    for (std::size_t k = 0; k < n; ++k) found[k] = g_start_[k] < 0 && g[k] >= 0 ? 1 : 0;
+    t_hi = tm;
+    t_ = b;
+    g_end_valid_ = false;
+    return true;
   }
 
   // A root found inside an erk step: its state is taken from the method's own steps from the
@@ -126,8 +183,7 @@ class DropRun {
   // found: those below zero at the step's start and at or above it there (another root may
   // cross first on the steps than on the interpolant, or later), and those given that did not
   // start the step below zero (an event window's pending ones).
-  std::vector<int> refine_root(TimeIntegrator& integ, double t_prev, const std::vector<int>& found) {
-    const double t_end = integ.internal_time();
+  std::vector<int> refine_root(TimeIntegrator& integ, double t_prev, double t_end, const std::vector<int>& found) {
     std::vector<double> g(static_cast<std::size_t>(problem_.root_count()));
     problem_.roots(t_prev, y0_.data(), g.data());
     const std::vector<double> g0 = g;
@@ -150,8 +206,9 @@ class DropRun {
     }
     const double tol = 100 * std::numeric_limits<double>::epsilon() * (std::abs(t_end) + (t_end - t_prev));
     Vector ym(y_.size());
-    double t = t_;  // ARKODE's root on the interpolant: the first trial
+    double t = t_;  // the root on the interpolant: the first trial
     int side = 0;   // Illinois: which end was kept last
+    bool b_stepped = false;  // whether yb is from the method's steps
     for (int iter = 0; iter < 30 && b - a > tol; ++iter) {
       t = std::clamp(t, a + 0.5 * tol, b - 0.5 * tol);
       integ.integrate_to(t_prev, y0_, t, ym);
@@ -160,6 +217,7 @@ class DropRun {
         b = t;
         gb = gm;
         yb = ym;
+        b_stepped = true;
         if (side == -1) ga *= 0.5;
         side = -1;
       } else {
@@ -170,6 +228,7 @@ class DropRun {
       }
       t = b - gb * (b - a) / (gb - ga);
     }
+    if (!b_stepped) integ.integrate_to(t_prev, y0_, b, yb);
     t_ = b;
     y_ = yb;
     problem_.rhs(t_, y_.data(), ydot_.data());
@@ -270,6 +329,11 @@ class DropRun {
   DropResult result_;
   double t_ = 0;
   Vector y_, ydot_, ys_, yds_, y0_, yd0_;  // state, and scratch for dense output and step starts
+  // The root functions at the start and end of the last step (find_graze), the end's kept for
+  // the next step while no event changed the state.
+  std::vector<double> g_start_, g_end_;
+  bool g_end_valid_ = false;
+  double g_end_t_ = 0;
   std::vector<double> row_;
 };
 
