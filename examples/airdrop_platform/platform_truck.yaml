@@ -923,7 +923,7 @@ drop:
 analysis:
   t_end: 0.06
   output_interval: 0.0001
-  integrator: bdf
+  integrator: erk
   rtol: 1e-08
   atol: 1e-10
   cushion_law: elastic_plastic

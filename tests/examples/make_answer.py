@@ -3,11 +3,11 @@
 
   make_answer.py DROPGRID MODEL.yaml ANSWER.json
 
-The example is run again with ARKODE's explicit Dormand-Prince method (`erk`) at rtol 1e-11,
-atol 1e-13, in place of its own implicit BDF at rtol 1e-8: another method family, another error
-control, three orders of magnitude tighter. What the two runs share is the model and dropgrid's
-event logic; the answer checks that the example's results are converged in time (and stay so),
-not that the model is right. Tolerances: see TOLERANCES below.
+The example is run again by another method family at rtol 1e-11, atol 1e-13, three orders of
+magnitude tighter than its own: ARKODE's explicit Dormand-Prince method (`erk`) for an example
+that runs a CVODE method (`bdf`), CVODE's Adams method for one that runs `erk`. What the two
+runs share is the model and dropgrid's event logic; the answer checks that the example's results
+are converged in time (and stay so), not that the model is right. Tolerances: see TOLERANCES.
 """
 import json
 import os
@@ -29,7 +29,9 @@ TOLERANCES = [
     {"path": "stats*", "skip": True},
     {"path": "model.rtol", "skip": True},
     {"path": "integrator", "skip": True},
-    {"path": "energy.balance_error", "max": 1e-6},  # the examples' own criterion (issue 20 will tighten it)
+    # Issue 20's target for every example at the default tolerances: what is left of the balance
+    # is the integration error of the motion (the work of loads and pads is exact).
+    {"path": "energy.balance_error", "max": 1e-8},
     {"path": "nodes.*.peak_accel_g", "rel": 5e-3, "abs": 1e-2},
     {"path": "nodes.*.min_accel_g", "rel": 5e-3, "abs": 1e-2},
     {"path": "members.*.max_moment", "rel": 2e-3},  # abs: see main()
@@ -40,7 +42,24 @@ TOLERANCES = [
 ]
 
 
+def own_integrator(text):
+    in_analysis = False
+    for line in text.splitlines():
+        if line.startswith("analysis:"):
+            in_analysis = True
+        elif line and not line.startswith(" "):
+            in_analysis = False
+        if in_analysis and line.strip().startswith("integrator:"):
+            return line.split(":", 1)[1].split("#")[0].strip()
+    return "bdf"
+
+
+def reference_method(own):
+    return "adams" if own == "erk" else "erk"
+
+
 def reference_model(text):
+    method = reference_method(own_integrator(text))
     out, in_analysis = [], False
     for line in text.splitlines():
         if line.startswith("analysis:"):
@@ -50,7 +69,7 @@ def reference_model(text):
         if in_analysis and line.strip().startswith(("rtol:", "atol:")):
             continue
         if in_analysis and line.strip().startswith("integrator:"):
-            out += ["  integrator: erk", "  rtol: 1.0e-11", "  atol: 1.0e-13"]
+            out += [f"  integrator: {method}", "  rtol: 1.0e-11", "  atol: 1.0e-13"]
             continue
         out.append(line)
     return "\n".join(out) + "\n"
@@ -59,7 +78,9 @@ def reference_model(text):
 def main():
     dropgrid, model, answer_path = sys.argv[1:4]
     with open(model) as f:
-        text = reference_model(f.read())
+        original = f.read()
+    own = own_integrator(original)
+    text = reference_model(original)
     with tempfile.TemporaryDirectory() as tmp:
         ref = os.path.join(tmp, "reference.yaml")
         with open(ref, "w") as f:
@@ -76,8 +97,8 @@ def main():
         if r["path"] == "energy.*":
             r["abs"] = 1e-5 * summary["energy"]["initial"]
     answer = {
-        "source": "dropgrid run of this example with integrator erk (ARKODE Dormand-Prince) at rtol 1e-11, "
-                  "atol 1e-13 instead of its bdf at rtol 1e-8 (tests/examples/make_answer.py)",
+        "source": f"dropgrid run of this example with integrator {reference_method(own)} at rtol 1e-11, "
+                  f"atol 1e-13 instead of its {own} at rtol 1e-8 (tests/examples/make_answer.py)",
         "tolerances": tolerances,
         "expected": summary,
     }
