@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -9,9 +10,15 @@
 namespace dropgrid {
 namespace {
 
+// The shortest of 12, 15 and 17 significant digits that reads back as v: a written model runs
+// exactly as the one in memory (a random model dumped by the property tests reproduces its run),
+// and plain numbers stay plain.
 std::string num(double v) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.12g", v);
+  for (int digits : {12, 15, 17}) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
   return b;
 }
 

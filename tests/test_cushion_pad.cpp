@@ -72,7 +72,10 @@ TEST(CushionPad, WorkOverAnElasticPlasticCycleIsClosedForm) {
   // Unloading to separation gives back exactly what the line stored: what is left was crushed.
   EXPECT_NEAR(pad.work(c), loaded - 0.5 * f * f / k, 1e-9);
   EXPECT_NEAR(pad.work(c), f * (d1 - dy), 1e-9);
-  EXPECT_NEAR(pad.work(c - 0.5), pad.work(c), 1e-15);  // below c the line does not pull
+  // Separation where the line's force reaches 0 (slot 1); free, the pad takes no more work.
+  ASSERT_TRUE(pad.on_root(1, 0.02, -c, 50.0));
+  EXPECT_EQ(pad.state(), PadState::free);
+  EXPECT_DOUBLE_EQ(pad.work(c - 0.5), pad.work(c));
 }
 
 }  // namespace

@@ -278,10 +278,14 @@ TEST(Properties, Seed162GrazeOfTheEnvelopeInsideAStep) { EXPECT_TRUE(check_seed(
 //   374  erk: a restart from the cubic dense output's state at a separation carried its error
 //        into the run (energy balance 3.5e-6); the state at a root now comes from erk's steps.
 TEST(Properties, Seed374ErkStateAtARootFromItsSteps) { EXPECT_TRUE(check_seed(374).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 18 fail:
+//   479  adams: a pad's envelope stiffens at the stroke; the right-hand side followed the kink
+//        inside the step that held the bottoming root (energy balance 2e-7). On the envelope a
+//        pad now follows its segment until the root at its end is handled.
+TEST(Properties, Seed479SegmentFollowedUntilItsRoot) { EXPECT_TRUE(check_seed(479).empty()); }
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 15 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
-//        dissipation of the motion, falling only as rtol^0.5): 852, 1495, 1736, 1896, 1985,
-//        2033, 2355, 2471, 2730, 3814; adams': 2817;
+//        dissipation of the motion, falling only as rtol^0.5): 852, 1495, 1896, 1985, 2033,
+//        2355, 2471, 3814;
 //   bdf's stop time or max crush 1e-5 relative from adams' and erk's (which agree; bdf's own
 //        converge to theirs as rtol falls: seed 2370 at 1e-8, 1e-9, 1e-10: 1.9e-7, 3.4e-8,
 //        1.0e-8 s off): 2370, 3909, 4570; 1394;
@@ -290,8 +294,9 @@ TEST(Properties, Seed374ErkStateAtARootFromItsSteps) { EXPECT_TRUE(check_seed(37
 //        3771 (a report pad whose start lifts its node, which never comes back down: see
 //        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
 // Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
-// steps and grazes found inside steps: 1817, 2505, 2862, 3619, 3866, 4525, 4878 (energy), 2360,
-// 4225, 2229.
+// steps, grazes found inside steps and the envelope followed segment by segment: 1817, 2505,
+// 2862, 3619, 3866, 4525, 4878 (energy), 2360, 4225, 2229. At 1e-7, 1000 seeds: erk 0 above,
+// adams 11, bdf 100.
 TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 
 }  // namespace

@@ -133,37 +133,31 @@ double CushionPad::stored_energy(double delta) const {
   if (law_ == CushionLaw::report) return 0.0;
   const double f = force(delta);
   if (on_elastic_line()) return f > 0 ? 0.5 * f * f / ke_ : 0.0;
-  if (on_envelope()) return 0.5 * f * f / std::max(k_, envelope_.slope(delta));
+  if (on_envelope()) return 0.5 * f * f / std::max(k_, segment_.s);
   return 0.0;
 }
 
 double CushionPad::force(double delta) const {
-  if (on_envelope()) return envelope_(delta);
-  if (on_elastic_line()) return std::max(0.0, ke_ * (delta - c_));
+  if (on_envelope()) return segment_.a + segment_.s * delta;
+  if (on_elastic_line()) return ke_ * (delta - c_);
   return 0.0;
 }
 
 double CushionPad::state_work(double d0, double d1) const {
-  if (on_envelope()) return envelope_.integral(d0, d1);
-  if (on_elastic_line()) {  // the integral of max(0, ke (delta - c))
-    const double x0 = std::max(0.0, d0 - c_), x1 = std::max(0.0, d1 - c_);
-    return 0.5 * ke_ * (x1 - x0) * (x1 + x0);
-  }
+  if (on_envelope()) return 0.5 * (force(d0) + force(d1)) * (d1 - d0);  // one linear segment
+  if (on_elastic_line()) return 0.5 * ke_ * (d1 - d0) * ((d1 - c_) + (d0 - c_));  // of ke (delta - c)
   return 0.0;
 }
 
-double CushionPad::tangent(double delta) const {
-  if (on_envelope()) return envelope_.slope(delta);
+double CushionPad::tangent() const {
+  if (on_envelope()) return segment_.s;
   if (on_elastic_line()) return ke_;
   return 0.0;
 }
 
-std::pair<double, double> CushionPad::affine(double delta) const {
+std::pair<double, double> CushionPad::affine() const {
   if (on_elastic_line()) return {-ke_ * c_, ke_};
-  if (on_envelope()) {
-    const double slope = envelope_.slope(delta);
-    return {envelope_(delta) - slope * delta, slope};
-  }
+  if (on_envelope()) return {segment_.a, segment_.s};
   return {0.0, 0.0};
 }
 
@@ -256,7 +250,7 @@ std::array<PadRoot, CushionPad::kRootsPerPad> CushionPad::watched() const {
   const R bottoming = stroke_ && !bottomed_ ? R::bottoming : R::none;
   if (state_ == PadState::free) return {R::contact, R::none, R::none};
   if (law_ == CushionLaw::report) {
-    if (on_envelope()) return {R::stop, bottoming, massless_ ? R::envelope_break : R::none};
+    if (on_envelope()) return {R::stop, bottoming, R::envelope_break};
     return {R::none, R::none, R::none};  // off: the report's pad is done
   }
   if (on_elastic_line()) return {R::yield, R::separation, stop_time_ ? R::none : R::elastic_stop};
@@ -286,13 +280,13 @@ double CushionPad::root_function(PadRoot r, double delta, double v) const {
       }
     case PadRoot::separation: return c_ - delta;  // F reaches 0
     case PadRoot::envelope_break: {
-      // Where the envelope turns steeper than the elastic line, the pad follows the line; on a
-      // massless node every change of slope is a root.
+      // Every change of the envelope's slope is a root: the pad goes on to the next segment, or
+      // follows its elastic line where the envelope turns steeper than it.
       // The break aimed at is the one ahead when the pad came onto this piece (aim()): the
       // next break of the current compression would jump ahead as delta passed it, and the
       // root function would never change sign.
       const double b = break_aim_;
-      return std::isfinite(b) && (massless_ || envelope_.slope(b) > ke_) ? delta - b : 1.0;
+      return std::isfinite(b) ? delta - b : 1.0;
     }
   }
   return 1.0;
@@ -335,7 +329,11 @@ CushionPad::Change CushionPad::on_root(int slot, double t, double w, double v) {
   return apply(watched()[static_cast<std::size_t>(slot)], t, compression(w), v);
 }
 
-void CushionPad::aim(double delta) { break_aim_ = on_envelope() ? envelope_.next_break(delta) : kInf; }
+void CushionPad::aim(double delta) {
+  break_aim_ = on_envelope() ? envelope_.next_break(delta) : kInf;
+  const double s = envelope_.slope(delta);
+  segment_ = on_envelope() ? LawPiece{envelope_(delta) - s * delta, s, LawPiece::kEnvelope + 1 + envelope_.segment(delta)} : LawPiece{};
+}
 
 CushionPad::Change CushionPad::apply(PadRoot r, double t, double delta, double v) {
   book(delta);
@@ -373,15 +371,15 @@ CushionPad::Change CushionPad::transition(PadRoot r, double t, double delta, dou
       return std::nullopt;
     case PadRoot::unload: {  // along a new elastic line through the current point
       if (!stop_time_) stop_time_ = t;
-      const double f = envelope_(delta);
-      ke_ = std::max(k_, envelope_.slope(delta));
+      const double f = force(delta);
+      ke_ = std::max(k_, segment_.s);
       c_ = delta - f / ke_;
       state_ = PadState::unloaded;
       break;
     }
     case PadRoot::envelope_break:
-      if (law_ == CushionLaw::report || !(envelope_.slope(delta) > ke_)) return std::nullopt;  // a change of slope only (massless node: the caller refactors)
-      c_ = delta - envelope_(delta) / ke_;  // steeper than the elastic line: keep to the line
+      if (law_ == CushionLaw::report || !(envelope_.slope(delta) > ke_)) return std::nullopt;  // the next segment only (aim())
+      c_ = delta - force(delta) / ke_;  // steeper than the elastic line: keep to the line
       state_ = PadState::unloaded;
       break;
   }

@@ -20,7 +20,7 @@
 //
 //   law              state                slot 0        slot 1                   slot 2
 //   report           free                 contact       -                        -
-//   report           crushing, bottomed   stop          bottoming (stroke given)  envelope_break (massless)
+//   report           crushing, bottomed   stop          bottoming (stroke given)  envelope_break
 //   elastic_plastic  free                 contact       -                        -
 //   elastic_plastic  elastic, unloaded    yield         separation               elastic_stop (first)
 //   elastic_plastic  crushing, bottomed   unload        bottoming (stroke given)  envelope_break
@@ -114,10 +114,15 @@ class CushionPad {
   /// ½ F² / ke' with ke' the slope of the line it would unload along (ke on the elastic line,
   /// max(k, envelope slope) on the envelope); 0 for the rigid-plastic law `report` and when free.
   double stored_energy(double delta) const;
-  /// Upward force on the node for compression delta in the current state: the envelope on it,
-  /// max(0, ke (delta - c)) on the elastic line (the yield root moves the pad onto the envelope
-  /// where the line reaches it: the right-hand side goes on smoothly past a root until it is
-  /// handled), 0 when free or off.
+  /// Upward force on the node for compression delta in the current state: on the envelope, the
+  /// linear segment the pad is on, ke (delta - c) on the elastic line, 0 when free or off. Each
+  /// goes on past the point where it ends until the root there is handled (the envelope_break
+  /// root moves the pad to the next segment, the yield root onto the envelope, the separation
+  /// root frees it where the line's force reaches 0): the right-hand side stays smooth inside
+  /// every step, as root-finding integrators need. A kink inside the step that holds its root
+  /// costs that step its accuracy and the state at the root with it (random seeds 479 and 7,
+  /// adams: a pad's bottoming and a separation put 2.5e-7 into the energy balance). What goes
+  /// past is seen only by trial states of the integrator, never in a result.
   double force(double delta) const;
   /// Work the node has done on the pad, the integral of F d delta along its path, up to
   /// compression delta in the current state. Exact: each state's force is a function of delta
@@ -130,11 +135,11 @@ class CushionPad {
     work_ = work;
     anchor_ = delta;
   }
-  /// dF/d delta in the current state (for the Newton matrix).
-  double tangent(double delta) const;
-  /// The force as F = A + s delta, exact on the current linear piece of the law around delta
-  /// (pads on massless nodes are solved with the static equations, piece by piece).
-  std::pair<double, double> affine(double delta) const;
+  /// dF/d delta in the current state (for the Newton matrix): the slope of its linear piece.
+  double tangent() const;
+  /// The force as F = A + s delta on the current linear piece of the law (pads on massless
+  /// nodes are solved with the static equations, piece by piece).
+  std::pair<double, double> affine() const;
   /// The force law of a quasi-static jump of a massless node that starts from compression delta0
   /// in the current state: its piece at delta. From the elastic line (or free) it is
   /// max(0, min(ke (delta - c), F_env)); from the envelope, loading on is min(F_env, the elastic
@@ -143,8 +148,6 @@ class CushionPad {
   /// laws is continuous and non-decreasing for an envelope that does not soften, so the static
   /// problem of the massless DOFs with them has exactly one solution.
   LawPiece jump_piece(double delta0, double delta) const;
-  /// Marks the pad as one on a massless node: every slope change of the envelope is a root.
-  void set_massless(bool on) { massless_ = on; }
   /// Whether the envelope ever softens (a decreasing piece).
   bool softening() const;
   /// Root functions for node displacement w and velocity v.
@@ -184,7 +187,7 @@ class CushionPad {
   Change transition(PadRoot r, double t, double delta, double v);
   Change settle_jump_state(double t, double delta0, double delta, double v, double tol);
   // The break of the envelope ahead of delta that the envelope_break root watches (infinity
-  // off the envelope), fixed until the next change.
+  // off the envelope), and the segment the pad is on, both fixed until the next change.
   void aim(double delta);
   bool on_envelope() const { return state_ == PadState::crushing || state_ == PadState::bottomed; }
   bool on_elastic_line() const { return state_ == PadState::elastic || state_ == PadState::unloaded; }
@@ -203,10 +206,11 @@ class CushionPad {
   CrushForce envelope_;
   double k_ = 0, ke_ = 0, c_ = 0;  // elastic_plastic
   PadState state_ = PadState::free;
-  bool bottomed_ = false, massless_ = false;
+  bool bottomed_ = false;
   double frozen_crush_ = 0;
   double work_ = 0, anchor_ = 0;  // work booked up to compression anchor_ (see work())
   double break_aim_ = std::numeric_limits<double>::infinity();
+  LawPiece segment_;  // on the envelope: the segment the pad is on (aim()), extended beyond it
   std::optional<double> stop_time_;
 };
 

@@ -42,7 +42,6 @@ DropProblem::DropProblem(StructuralSystem& system)
       throw ModelError("cushions[" + std::to_string(p) + "].material",
                        "the crush curve of the pad on massless node " + std::to_string(pads_[p].node_id()) +
                            " softens somewhere: the static problem would have no unique solution; give the node mass");
-    pads_[p].set_massless(true);
     massless_pads_.push_back(static_cast<int>(p));
   }
   const bool massless_pads = !massless_pads_.empty();
@@ -64,7 +63,6 @@ DropProblem::DropProblem(StructuralSystem& system)
   x2_.resize(n2_, 2);
   newton_rhs_.resize(dofs.n_active());
   newton_kt_ = Vector::Zero(n1_);
-  pad_delta_.assign(pads_.size(), 0.0);
 
   // Gershgorin bounds of M*^-1/2 X M*^-1/2 for X = K11 and C_d (both stored whole).
   auto gershgorin = [&](const SparseMatrix& x) {
@@ -149,13 +147,12 @@ void DropProblem::rhs(double /*t*/, const double* y, double* ydot) {
   // A trial state of the integrator that overflows is its problem, not the model's: CVODE
   // retries the step smaller (core/error.hpp, RecoverableError).
   if (!std::isfinite(check_sum)) throw RecoverableError("the accelerations are not finite at this trial state");
-  // The powers of damping and of the nodes on their pads (pad_delta_ also for the Newton tangents).
+  // The powers of damping and of the nodes on their pads.
   ydot[damping_index()] = Eigen::Map<const Vector>(v, n1_).dot(cv_);
   for (std::size_t p = 0; p < pads_.size(); ++p) {
     const int eq = pad_eq_[p];
-    pad_delta_[p] = pads_[p].compression(eq < n1_ ? q[eq] : q2_(eq - n1_));
     const double vn = eq < n1_ ? v[eq] : v2_(eq - n1_);
-    ydot[pad_power_index(static_cast<int>(p))] = -pads_[p].force(pad_delta_[p]) * vn;
+    ydot[pad_power_index(static_cast<int>(p))] = -pads_[p].force(pads_[p].compression(eq < n1_ ? q[eq] : q2_(eq - n1_))) * vn;
   }
 }
 
@@ -345,7 +342,7 @@ double DropProblem::strain_energy(const Vector& u) const {
 void DropProblem::pad_tangents(Vector& kt) const {
   kt.setZero(n1_);
   for (std::size_t p = 0; p < pads_.size(); ++p)
-    if (pad_eq_[p] < n1_) kt(pad_eq_[p]) += pads_[p].tangent(pad_delta_[p]);
+    if (pad_eq_[p] < n1_) kt(pad_eq_[p]) += pads_[p].tangent();
 }
 
 void DropProblem::apply_condensed(const double* x, double* y) {
@@ -374,7 +371,7 @@ double DropProblem::newton_condition_bound(double gamma) const {
   const auto [a, c] = newton_coefficients(gamma);
   double kt_max = 0;
   for (std::size_t p = 0; p < pads_.size(); ++p)
-    if (pad_eq_[p] < n1_) kt_max = std::max(kt_max, pads_[p].tangent(pad_delta_[p]) / m_(pad_eq_[p]));
+    if (pad_eq_[p] < n1_) kt_max = std::max(kt_max, pads_[p].tangent() / m_(pad_eq_[p]));
   return 1 + (c * gershgorin_k_ + gamma * gershgorin_c_ + gamma * gamma * kt_max) / a;
 }
 

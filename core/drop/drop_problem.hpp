@@ -227,7 +227,6 @@ class DropProblem final : public OdeSystem {
   bool newton_analyzed_ = false;
   double gamma_ = 0;
   Vector newton_rhs_;
-  std::vector<double> pad_delta_;  // compressions at the last right-hand side (Newton tangents)
   Vector newton_kt_;               // pad tangents in the factored matrix
 
   // Iterative Newton solves

@@ -178,7 +178,7 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
   // The pieces the integration goes on with: each committed state's own piece where it stands.
   for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
     const auto p = static_cast<std::size_t>(massless_pads_[j]);
-    piece_[p] = pads_[p].affine(massless_compression(j, q2_));
+    piece_[p] = pads_[p].affine();
   }
   factor_pieces();
   total_force(q, f_);
