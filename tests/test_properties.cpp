@@ -116,9 +116,14 @@ Outcome run_checked(const Model& m, Integrator integrator) {
   out.result = simulate(p, obs);
   const DropResult& r = out.result;
   if (!r.complete) out.problems.push_back("incomplete: " + r.failure);
-  // Tolerance: the balance of dropgrid's energy states at rtol 1e-8 (issue 20's target is 1e-7
-  // at the default tolerances; measured up to 3e-7 on the reproducers: 1e-6 until that is met).
-  if (!(r.energy.balance_error < 1e-6)) out.problems.push_back("energy balance error " + std::to_string(r.energy.balance_error));
+  // Tolerance: issue 20's target at the default tolerances is 1e-7. The work of loads and pads
+  // is exact, so what is left is the energy error of the computed motion. erk meets it on every
+  // one of seeds 1-5000; adams is above it on 9 of them (up to 3e-7), and bdf, which damps the
+  // high modes numerically (its balance falls only as rtol^0.5), on 11 % (up to 3e-6): 1e-6
+  // for those two.
+  const double energy_bound = integrator == Integrator::erk ? 1e-7 : 1e-6;
+  if (!(r.energy.balance_error < energy_bound))
+    out.problems.push_back("energy balance error " + std::to_string(r.energy.balance_error * 1e9) + "e-9");
   const double scale = std::max(r.energy.initial, std::abs(r.energy.external_work));
   for (const PadSummary& pad : r.pads)
     if (pad.dissipated < -1e-6 * scale)
@@ -176,6 +181,10 @@ std::vector<std::string> check_seed(std::uint64_t seed) {
                            std::to_string(r.nodes[i].peak_accel_g) + " against " + std::to_string(ref.nodes[i].peak_accel_g));
   }
   return problems;
+}
+
+double balance_error(std::uint64_t seed, Integrator integrator) {
+  return run_checked(testing::RandomModel(seed).build(), integrator).result.energy.balance_error;
 }
 
 std::pair<std::uint64_t, std::uint64_t> seed_range() {
@@ -281,22 +290,30 @@ TEST(Properties, Seed374ErkStateAtARootFromItsSteps) { EXPECT_TRUE(check_seed(37
 //   479  adams: a pad's envelope stiffens at the stroke; the right-hand side followed the kink
 //        inside the step that held the bottoming root (energy balance 2e-7). On the envelope a
 //        pad now follows its segment until the root at its end is handled.
-TEST(Properties, Seed479SegmentFollowedUntilItsRoot) { EXPECT_TRUE(check_seed(479).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 15 fail:
+TEST(Properties, Seed479SegmentFollowedUntilItsRoot) {
+  EXPECT_TRUE(check_seed(479).empty());
+  EXPECT_LT(balance_error(479, Integrator::adams), 1e-7);  // 4e-8 now, 2e-7 with the kink
+}
+//   7    adams: the line's force was clipped at 0 past c inside the step that held the separation
+//        root (energy balance 2.4e-7); the line now goes on until the root is handled.
+TEST(Properties, Seed7LineFollowedUntilSeparation) {
+  EXPECT_TRUE(check_seed(7).empty());
+  EXPECT_LT(balance_error(7, Integrator::adams), 1e-7);  // 4e-9 now
+}
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 14 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
 //        dissipation of the motion, falling only as rtol^0.5): 852, 1495, 1896, 1985, 2033,
 //        2355, 2471, 3814;
 //   bdf's stop time or max crush 1e-5 relative from adams' and erk's (which agree; bdf's own
 //        converge to theirs as rtol falls: seed 2370 at 1e-8, 1e-9, 1e-10: 1.9e-7, 3.4e-8,
-//        1.0e-8 s off): 2370, 3909, 4570; 1394;
+//        1.0e-8 s off): 2370, 3909, 4570;
 //   a pad on a massless node that gave out more than it stored: 2445 (an elastic pad that
 //        separates inside a jump: the contract's ½(F- + F+) dw books it more than its path),
 //        3771 (a report pad whose start lifts its node, which never comes back down: see
 //        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
 // Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
 // steps, grazes found inside steps and the envelope followed segment by segment: 1817, 2505,
-// 2862, 3619, 3866, 4525, 4878 (energy), 2360, 4225, 2229. At 1e-7, 1000 seeds: erk 0 above,
-// adams 11, bdf 100.
+// 2862, 3619, 3866, 4525, 4878, 1736, 2730, 2817 (energy), 2360, 4225, 2229, 1394.
 TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 
 }  // namespace
