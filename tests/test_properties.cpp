@@ -119,8 +119,8 @@ Outcome run_checked(const Model& m, Integrator integrator) {
   // Tolerance: issue 20's target at the default tolerances is 1e-7. The work of loads and pads
   // is exact, so what is left is the energy error of the computed motion. erk meets it on every
   // one of seeds 1-5000; adams is above it on 9 of them (up to 3e-7), and bdf, which damps the
-  // high modes numerically (its balance falls only as rtol^0.5), on 11 % (up to 3e-6): 1e-6
-  // for those two.
+  // high modes numerically (its balance falls about fivefold per decade of rtol), on 11 % (up
+  // to 3e-6): 1e-6 for those two.
   const double energy_bound = integrator == Integrator::erk ? 1e-7 : 1e-6;
   if (!(r.energy.balance_error < energy_bound))
     out.problems.push_back("energy balance error " + std::to_string(r.energy.balance_error * 1e9) + "e-9");
@@ -302,8 +302,8 @@ TEST(Properties, Seed7LineFollowedUntilSeparation) {
 }
 // Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 14 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
-//        dissipation of the motion, falling only as rtol^0.5): 852, 1495, 1896, 1985, 2033,
-//        2355, 2471, 3814;
+//        dissipation of the motion, about fivefold less per decade of rtol): 852, 1495, 1896,
+//        1985, 2033, 2355, 2471, 3814;
 //   bdf's stop time or max crush 1e-5 relative from adams' and erk's (which agree; bdf's own
 //        converge to theirs as rtol falls: seed 2370 at 1e-8, 1e-9, 1e-10: 1.9e-7, 3.4e-8,
 //        1.0e-8 s off): 2370, 3909, 4570;
