@@ -314,7 +314,11 @@ TEST(Properties, Seed7LineFollowedUntilSeparation) {
 // Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
 // steps, grazes found inside steps and the envelope followed segment by segment: 1817, 2505,
 // 2862, 3619, 3866, 4525, 4878, 1736, 2730, 2817 (energy), 2360, 4225, 2229, 1394.
-TEST(Properties, DISABLED_Seed852EnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
+TEST(Properties, DISABLED_Seed852BdfEnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
+TEST(Properties, DISABLED_Seed2370BdfStopTime) { EXPECT_TRUE(check_seed(2370).empty()); }
+TEST(Properties, DISABLED_Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).empty()); }
+TEST(Properties, DISABLED_Seed3771ReportStartLiftsItsNode) { EXPECT_TRUE(check_seed(3771).empty()); }
+TEST(Properties, DISABLED_Seed1184EquilibriumAtStart) { EXPECT_TRUE(check_seed(1184).empty()); }
 
 }  // namespace
 }  // namespace dropgrid
