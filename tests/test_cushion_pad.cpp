@@ -78,5 +78,32 @@ TEST(CushionPad, WorkOverAnElasticPlasticCycleIsClosedForm) {
   EXPECT_DOUBLE_EQ(pad.work(c - 0.5), pad.work(c));
 }
 
+TEST(CushionPad, JumpWorkIsTheIntegralOfTheJumpLaw) {
+  // A massless node's jump from delta0: from the elastic line the law is min(k delta, F) (the
+  // line, then the plateau): its integral is the triangle to the yield point and the rectangle
+  // beyond. From the envelope, unloading follows the line of slope k down to 0 and nothing below:
+  // the work given back is the triangle F^2 / 2k, however far the node goes past separation.
+  CushionPad pad = make_pad("{stress: 65, modulus: 1500, densification_strain: 0.9}");
+  ASSERT_TRUE(pad.start(0.0, -100.0, 0.0));
+  const double k = 2000, f = 260, dy = f / k;
+  EXPECT_NEAR(pad.jump_work(0.05, 0.5), 0.5 * k * (dy * dy - 0.05 * 0.05) + f * (0.5 - dy), 1e-9);
+  EXPECT_NEAR(pad.jump_work(0.5, 0.05), -pad.jump_work(0.05, 0.5), 1e-12);
+  ASSERT_TRUE(pad.on_root(0, 0.001, -dy, -90.0));  // yield: on the plateau
+  EXPECT_NEAR(pad.jump_work(1.0, 0.2), -0.5 * f * f / k, 1e-9);  // separates at 1.0 - F/k = 0.87
+}
+
+TEST(CushionPad, TurningUpInAJumpUnloadsFromTheEnvelope) {
+  // A jump carries a pad from its elastic line onto the plateau, and its node moves up after
+  // it: the pad unloads from where it stands, along the line of slope k through (delta, F), so
+  // c = delta - F / k and the force is continuous there.
+  CushionPad pad = make_pad("{stress: 65, modulus: 1500, densification_strain: 0.9}");
+  ASSERT_TRUE(pad.start(0.0, -100.0, 0.0));
+  const double k = 2000, f = 260;
+  pad.settle_after_jump(0.001, 0.05, 0.5, 10.0, 1e-12);
+  EXPECT_EQ(pad.state(), PadState::unloaded);
+  EXPECT_NEAR(pad.force(0.5), f, 1e-9);
+  EXPECT_NEAR(pad.force(0.45), k * (0.45 - (0.5 - f / k)), 1e-9);
+}
+
 }  // namespace
 }  // namespace dropgrid

@@ -300,23 +300,27 @@ TEST(Properties, Seed7LineFollowedUntilSeparation) {
   EXPECT_TRUE(check_seed(7).empty());
   EXPECT_LT(balance_error(7, Integrator::adams), 1e-7);  // 4e-9 now
 }
-// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 14 fail:
+//   2445 an elastic pad on a massless node separated inside a jump; ½(F- + F+) dw booked it more
+//        work than its law gives back (its dissipated energy came out negative). Each pad's
+//        work across a jump is now its law's integral on the quasi-static path (the pads whose
+//        law stepped take the rest of the contract's total).
+TEST(Properties, Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).empty()); }
+// Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 13 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
 //        dissipation of the motion, about fivefold less per decade of rtol): 852, 1495, 1896,
 //        1985, 2033, 2355, 2471, 3814;
 //   bdf's stop time or max crush 1e-5 relative from adams' and erk's (which agree; bdf's own
 //        converge to theirs as rtol falls: seed 2370 at 1e-8, 1e-9, 1e-10: 1.9e-7, 3.4e-8,
 //        1.0e-8 s off): 2370, 3909, 4570;
-//   a pad on a massless node that gave out more than it stored: 2445 (an elastic pad that
-//        separates inside a jump: the contract's ½(F- + F+) dw books it more than its path),
-//        3771 (a report pad whose start lifts its node, which never comes back down: see
-//        docs/model-format-extensions.md); 1184 (massless equilibrium at t = 0 off by 1.7e-8).
+//   a pad on a massless node that gave out more than it stored: 3771 (a report pad whose start
+//        lifts its node, which never comes back down: see docs/model-format-extensions.md);
+//   1184 (massless equilibrium at t = 0 off by 1.7e-8 at a contact border).
 // Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
 // steps, grazes found inside steps and the envelope followed segment by segment: 1817, 2505,
-// 2862, 3619, 3866, 4525, 4878, 1736, 2730, 2817 (energy), 2360, 4225, 2229, 1394.
+// 2862, 3619, 3866, 4525, 4878, 1736, 2730, 2817 (energy), 2360, 4225, 2229, 1394; and the work
+// of each pad across a jump on its quasi-static path: 2445.
 TEST(Properties, DISABLED_Seed852BdfEnergyBalance) { EXPECT_TRUE(check_seed(852).empty()); }
 TEST(Properties, DISABLED_Seed2370BdfStopTime) { EXPECT_TRUE(check_seed(2370).empty()); }
-TEST(Properties, DISABLED_Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).empty()); }
 TEST(Properties, DISABLED_Seed3771ReportStartLiftsItsNode) { EXPECT_TRUE(check_seed(3771).empty()); }
 TEST(Properties, DISABLED_Seed1184EquilibriumAtStart) { EXPECT_TRUE(check_seed(1184).empty()); }
 

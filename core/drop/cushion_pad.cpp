@@ -186,6 +186,46 @@ LawPiece CushionPad::jump_piece(double delta0, double delta) const {
   return delta <= c ? LawPiece{} : LawPiece{-ku * c, ku, LawPiece::kLine};
 }
 
+double CushionPad::jump_work(double delta0, double delta1) const {
+  const double lo = std::min(delta0, delta1), hi = std::max(delta0, delta1);
+  if (!(hi > lo)) return 0.0;
+  std::vector<double> x = envelope_.breaks(lo, hi);
+  const std::size_t n_breaks = x.size();
+  std::vector<double> extra;
+  auto add = [&](double d) {
+    if (d > lo && d < hi) extra.push_back(d);
+  };
+  // The lines the law may follow, as (slope, zero): the pad's own, and from the envelope the
+  // loading-on line and the unloading line through (delta0, F_env(delta0)).
+  std::vector<std::pair<double, double>> lines;
+  if (law_ == CushionLaw::elastic_plastic) {
+    lines.emplace_back(ke_, c_);
+    if (on_envelope()) {
+      const double f0 = envelope_(delta0), ku = std::max(k_, envelope_.slope(delta0));
+      lines.emplace_back(ke_, delta0 - f0 / ke_);
+      lines.emplace_back(ku, delta0 - f0 / ku);
+    }
+  }
+  for (const auto& [s, c] : lines) {
+    add(c);
+    for (std::size_t k = 1; k < n_breaks; ++k) {  // the envelope is linear between its breaks
+      const double a = x[k - 1], b = x[k];
+      const double ga = s * (a - c) - envelope_(a), gb = s * (b - c) - envelope_(b);
+      if ((ga < 0) != (gb < 0) && ga != gb) add(a + ga / (ga - gb) * (b - a));
+    }
+  }
+  x.insert(x.end(), extra.begin(), extra.end());
+  std::sort(x.begin(), x.end());
+  double sum = 0;
+  for (std::size_t k = 1; k < x.size(); ++k) {
+    const double a = x[k - 1], b = x[k];
+    if (!(b > a)) continue;
+    const LawPiece piece = jump_piece(delta0, 0.5 * (a + b));
+    sum += (piece.a + 0.5 * piece.s * (a + b)) * (b - a);  // the mean of a linear force
+  }
+  return delta1 >= delta0 ? sum : -sum;
+}
+
 CushionPad::Change CushionPad::settle_after_jump(double t, double delta0, double delta, double v, double tol) {
   book(delta0);  // the jump's own work is the caller's (set_work)
   anchor_ = delta;
@@ -221,6 +261,7 @@ CushionPad::Change CushionPad::settle_jump_state(double t, double delta0, double
     }
   } else if (delta > delta0 + tol && jump_piece(delta0, delta).on_envelope()) {  // onto the envelope in the jump
     state_ = envelope_state();
+    aim(delta);  // its segment, which an unloading from here reads
   }
   if (on_envelope()) {
     if (!bottomed_) mark_bottomed();
@@ -302,8 +343,10 @@ void CushionPad::settle(double delta) {
   // "Above" to rounding: at the contact point both are 0, and a compression of -1e-17 must not
   // keep a line steeper than the envelope off it (its yield root would start at exactly 0).
   const double rounding = 1e-12 * ke_ * std::max(std::abs(delta), envelope_.thickness);
-  if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) + rounding && envelope_.slope(delta) < ke_)
+  if (on_elastic_line() && envelope_(delta) <= ke_ * (delta - c_) + rounding && envelope_.slope(delta) < ke_) {
     state_ = envelope_state();
+    aim(delta);
+  }
 }
 
 CushionPad::Change CushionPad::start(double w, double v, double a) {

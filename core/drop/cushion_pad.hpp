@@ -148,6 +148,10 @@ class CushionPad {
   /// laws is continuous and non-decreasing for an envelope that does not soften, so the static
   /// problem of the massless DOFs with them has exactly one solution.
   LawPiece jump_piece(double delta0, double delta) const;
+  /// The work of that jump law from delta0 to delta1, the integral of its force (exact: it is
+  /// linear between the envelope's breaks, the zeros of its lines and their crossings with the
+  /// envelope).
+  double jump_work(double delta0, double delta1) const;
   /// Whether the envelope ever softens (a decreasing piece).
   bool softening() const;
   /// Root functions for node displacement w and velocity v.

@@ -207,7 +207,7 @@ Vector DropProblem::start(std::vector<PadEvent>& events) {
   // is 1/2 F+ dw); the states of the pads on them are chosen together on that equilibrium.
   if (n2_ > 0) {
     const Vector a2 = free_accel.size() > 0 ? Vector(free_accel.tail(n2_)) : Vector();
-    resolve_massless(0.0, y.data(), y.data() + n1_, Vector::Zero(n2_), free_accel.size() > 0 ? &a2 : nullptr, events);
+    resolve_massless(0.0, y.data(), y.data() + n1_, Vector::Zero(n2_), free_accel.size() > 0 ? &a2 : nullptr, nullptr, events);
     total_force(y.data(), f_);  // q2 (the resolver leaves it too, but there may be no massless pads)
     massless(y.data(), y.data() + n1_, f_, false);
     start_ramp_work_ = 0.5 * f_const_.tail(n2_).dot(q2_);
@@ -262,8 +262,7 @@ void DropProblem::book_massless_jump(const double* q, const double* v, const Bef
     const int eq = pad_eq_[p];
     if (eq < n1_) continue;
     CushionPad& pad = pads_[p];
-    const double delta0 = pad.compression(before.q2(eq - n1_)), delta = pad.compression(q2_(eq - n1_));
-    pad.set_work(before.pad_work[p] + 0.5 * (before.pad_force[p] + pad.force(delta)) * (delta - delta0), delta);
+    pad.set_work(before.pad_work[p] + jump_work_[p], pad.compression(q2_(eq - n1_)));
   }
 }
 
@@ -273,7 +272,7 @@ std::vector<PadEvent> DropProblem::handle_roots(double t, const double* y, const
   const BeforeEvent before = state_before_event(q, v);
   std::vector<PadEvent> events = apply_pad_roots(t, q, v, before, roots_found);
   // Every root (also a change of slope without an event) re-resolves the massless pads together.
-  if (n2_ > 0) resolve_massless(t, q, v, before.q2, nullptr, events);
+  if (n2_ > 0) resolve_massless(t, q, v, before.q2, nullptr, &before.pad_force, events);
   // Jumps of massless DOFs where their forces stepped: work on the quasi-static path.
   if (n2_ > 0 && !events.empty()) book_massless_jump(q, v, before);
   return events;

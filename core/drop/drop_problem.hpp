@@ -151,9 +151,13 @@ class DropProblem final : public OdeSystem {
   // states it reached (crushing, unloading, separation, contact of a node that came down onto its
   // pad, a report pad's stop when its node turns up) and repeats while a commit changed a law.
   // Leaves q2_, v2_ and the pieces at the consistent state; appends one event per change. a2 (or
-  // null) are the massless accelerations that decide a contact at rest.
+  // null) are the massless accelerations that decide a contact at rest. f_from (or null) are the
+  // pads' forces before the event (by pad); with them, jump_work_ gets each massless pad's work
+  // on the quasi-static path of the jump (see massless_resolver.cpp).
   void resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
-                        std::vector<PadEvent>& events);
+                        const std::vector<double>* f_from, std::vector<PadEvent>& events);
+  // Adds one round's work of each massless pad to jump_work_ (massless_resolver.cpp).
+  void book_round_work(const std::vector<char>& stepped, const std::vector<double>& integral, const std::vector<double>& trapezoid);
   // The active-set iteration of resolve_massless for fixed states: the pieces of the jump laws
   // from delta0 (per massless pad) that the static solution lies on, from q2 = start; leaves
   // the solution in q2_.
@@ -214,7 +218,8 @@ class DropProblem final : public OdeSystem {
   double contact_tol_ = 0;                            // length within which a contact point is met
   bool need_v2_;
   double initial_kinetic_ = 0;
-  double start_ramp_work_ = 0;  // f2 . q2(0+) / 2: the loads on massless DOFs ramp up in the start's jump
+  double start_ramp_work_ = 0;
+  std::vector<double> jump_work_;  // by pad: its work in the last jump of the massless DOFs  // f2 . q2(0+) / 2: the loads on massless DOFs ramp up in the start's jump
 
   // Scratch (this object is not thread-safe).
   Vector f_, q2_, v2_, r1_, kv_, cv_;

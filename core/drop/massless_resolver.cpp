@@ -136,11 +136,45 @@ void DropProblem::orient_pieces(const double* q, const double* v, const std::vec
   }
 }
 
+void DropProblem::book_round_work(const std::vector<char>& stepped, const std::vector<double>& integral,
+                                  const std::vector<double>& trapezoid) {
+  // One round of a jump goes from the equilibrium of the laws before it to that of the jump laws.
+  // On the quasi-static path between them (the step of the laws that changed, ramped) every pad
+  // whose law did not step follows its jump law, a function of its compression alone: its work
+  // is that law's integral, whatever the path. The pads whose law stepped take the rest of the
+  // round's work, which the contract's ½(F- + F+) dw summed over the pads gives exactly (the
+  // strain energy is quadratic and both ends are equilibria), shared in proportion to their
+  // own ½(F- + F+) dw. Where every pad stays on one piece this is ½(F- + F+) dw for each.
+  double total = 0, others = 0, steppers = 0;
+  int count = 0;
+  for (std::size_t j = 0; j < stepped.size(); ++j) {
+    total += trapezoid[j];
+    if (stepped[j]) {
+      steppers += trapezoid[j];
+      ++count;
+    } else {
+      others += integral[j];
+    }
+  }
+  for (std::size_t j = 0; j < stepped.size(); ++j) {
+    double w = trapezoid[j];  // no law stepped: nothing to ramp, the contract's formula
+    if (count > 0) w = !stepped[j] ? integral[j] : steppers != 0 ? trapezoid[j] / steppers * (total - others) : (total - others) / count;
+    jump_work_[static_cast<std::size_t>(massless_pads_[j])] += w;
+  }
+}
+
 void DropProblem::resolve_massless(double t, const double* q, const double* v, const Vector& q2_from, const Vector* a2,
-                                   std::vector<PadEvent>& events) {
+                                   const std::vector<double>* f_from, std::vector<PadEvent>& events) {
+  jump_work_.assign(pads_.size(), 0.0);
   if (massless_pads_.empty()) return;
-  std::vector<double> delta0(massless_pads_.size());
-  for (std::size_t j = 0; j < massless_pads_.size(); ++j) delta0[j] = massless_compression(j, q2_from);
+  const std::size_t n = massless_pads_.size();
+  std::vector<double> delta0(n), f_start(n), integral(n), trapezoid(n);
+  std::vector<char> stepped(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    delta0[j] = massless_compression(j, q2_from);
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    f_start[j] = f_from ? (*f_from)[p] : pads_[p].force(delta0[j]);
+  }
   Vector start = q2_from;
   // Each round commits only forward changes of a state machine (contact, crushing, unloading,
   // separation, stop), so the rounds end; the bound guards against a law that would not.
@@ -156,6 +190,14 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
       CushionPad& pad = pads_[p];
       const int e2 = pad_eq_[p] - n1_;
       const double delta = massless_compression(j, q2_), vn = v2_(e2);
+      // This round's jump, before its commit: the pad's jump law, where it starts, and its work.
+      const LawPiece at_start = pad.jump_piece(delta0[j], delta0[j]);
+      const double law_start = at_start.a + at_start.s * delta0[j];
+      stepped[j] = std::abs(law_start - f_start[j]) > 1e-12 * std::max({std::abs(law_start), std::abs(f_start[j]), 1e-300});
+      const double f_end = piece_[p].first + piece_[p].second * delta;
+      trapezoid[j] = 0.5 * (f_start[j] + f_end) * (delta - delta0[j]);
+      integral[j] = pad.jump_work(delta0[j], delta);
+      f_start[j] = f_end;  // the next round starts from this equilibrium
       CushionPad::Change change;
       if (pad.state() == PadState::free && pad.law() == CushionLaw::report) {
         // A node on its pad (or pushed into it by the jump) that moves into it: contact. At rest
@@ -172,10 +214,13 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
       }
       delta0[j] = delta;
     }
+    book_round_work(stepped, integral, trapezoid);
     if (!law_changed) break;
     start = q2_;  // the next round's jump begins where this one ended
   }
   // The pieces the integration goes on with: each committed state's own piece where it stands.
+  // They give the forces of the last round's pieces there, so q2 stays (to rounding); what it
+  // moves is booked as one more round, between two equilibria.
   for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
     const auto p = static_cast<std::size_t>(massless_pads_[j]);
     piece_[p] = pads_[p].affine();
@@ -183,6 +228,11 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
   factor_pieces();
   total_force(q, f_);
   massless(q, v, f_, true);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto p = static_cast<std::size_t>(massless_pads_[j]);
+    const double delta = massless_compression(j, q2_);
+    jump_work_[p] += 0.5 * (f_start[j] + piece_[p].first + piece_[p].second * delta) * (delta - delta0[j]);
+  }
 }
 
 }  // namespace dropgrid
