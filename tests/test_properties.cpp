@@ -314,7 +314,9 @@ TEST(Properties, Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).e
 //        1.0e-8 s off): 2370, 3909, 4570;
 //   a pad on a massless node that gave out more than it stored: 3771 (a report pad whose start
 //        lifts its node, which never comes back down: see docs/model-format-extensions.md);
-//   1184 (massless equilibrium at t = 0 off by 1.7e-8 at a contact border).
+//   1184 (massless equilibrium at t = 0 off by 1.7e-8 of its row; the pads are consistent with
+//        their pieces, one sits at its contact point with delta = -1.6e-17: most likely the
+//        rounding of a solve with a stiff pad in K22', which the row-wise check does not allow).
 // Fixed since the list of 24: the energy terms exact along the motion, erk's roots from its
 // steps, grazes found inside steps and the envelope followed segment by segment: 1817, 2505,
 // 2862, 3619, 3866, 4525, 4878, 1736, 2730, 2817 (energy), 2360, 4225, 2229, 1394; and the work
