@@ -1,8 +1,9 @@
-// The pad's work ledger (CushionPad::work, CrushForce::integral) against independent numbers:
+// The pad's work ledger (CushionPad::work, CushionPad::jump_work) against independent numbers:
 // a fine midpoint sum of the force, and the closed-form work of the elastic-plastic cycle
 // (elastic triangle, plateau rectangle, elastic energy given back on unloading).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -14,11 +15,11 @@ namespace {
 
 // A 4 in² pad, 3 in thick, k = E A / T = 1500 x 4 / 3 = 2000 lb/in, on node 1; `material` is
 // the body of the material's entry.
-CushionPad make_pad(const std::string& material) {
+CushionPad make_pad(const std::string& material, const std::string& law = "elastic_plastic") {
   const std::string text = "units: ips\nnodes: {1: [0, 0]}\nmasses: [{node: 1, weight: 20}]\n"
                            "cushion_materials:\n  foam: " + material +
                            "\ncushions: [{node: 1, material: foam, area: 4, thickness: 3}]\n"
-                           "drop: {height: 18}\nanalysis: {t_end: 0.1, output_interval: 0.001, cushion_law: elastic_plastic}\n";
+                           "drop: {height: 18}\nanalysis: {t_end: 0.1, output_interval: 0.001, cushion_law: " + law + "}\n";
   const LoadedModel l = read_model_text(text, "pad.yaml");
   return CushionPad(l.model, 0);
 }
@@ -33,25 +34,27 @@ double midpoint(F f, double a, double b, int n) {
   return s * h;
 }
 
-TEST(CrushForce, IntegralIsExactOverEveryBreak) {
-  CrushForce env;
-  env.area = 4;
-  env.thickness = 3;
-  env.curve = {{0.0, 10.0}, {0.05, 60.0}, {0.3, 55.0}, {0.7, 70.0}, {0.8, 300.0}};
-  // From below the curve's start (its first value holds) to past its last point (extended).
+TEST(CushionPad, JumpWorkOnACurveIsExactOverEveryBreak) {
+  // A report pad crushing on a crush curve: its jump law is the envelope, area x curve, which
+  // is piecewise linear with breaks at the curve's points, constant below its start and
+  // extended past its end. Its work, from below the start to past the end, against a fine
+  // midpoint sum of the envelope evaluated from the data here.
+  CushionPad pad = make_pad("{curve: [[0, 2.5], [0.05, 15], [0.3, 13.75], [0.7, 17.5], [0.8, 75]]}", "report");
+  ASSERT_TRUE(pad.start(0.0, -100.0, 0.0));
+  ASSERT_EQ(pad.state(), PadState::crushing);
+  const double curve[5][2] = {{0, 2.5}, {0.05, 15}, {0.3, 13.75}, {0.7, 17.5}, {0.8, 75}};
+  auto envelope = [&](double delta) {  // area 4 x stress at strain delta / 3
+    const double e = std::max(0.0, delta / 3);
+    int k = 1;
+    while (k < 4 && e > curve[k][0]) ++k;
+    return 4 * (curve[k - 1][1] + (curve[k][1] - curve[k - 1][1]) * (e - curve[k - 1][0]) / (curve[k][0] - curve[k - 1][0]));
+  };
   const double a = -0.2, b = 2.7;
-  const double reference = midpoint([&](double d) { return env(d); }, a, b, 2000000);
-  // Midpoint error: 5 breaks, h = 1.45e-6, slope jumps up to ~9e3 lb/in: below 1e-8 lb in.
-  EXPECT_NEAR(env.integral(a, b), reference, 1e-8 * std::abs(reference));
-  EXPECT_DOUBLE_EQ(env.integral(b, a), -env.integral(a, b));
-  EXPECT_NEAR(env.integral(0.4, 0.5), 0.5 * (env(0.4) + env(0.5)) * 0.1, 1e-12);  // one segment: the trapezoid
-
-  CrushForce plateau;  // 260 lb up to the stroke 2.7, then 2000 lb/in more
-  plateau.constant = 260;
-  plateau.stroke = 2.7;
-  plateau.bottom_slope = 2000;
-  // Closed form: 260 x 3 + 2000 x 0.3² / 2.
-  EXPECT_NEAR(plateau.integral(0, 3.0), 260 * 3.0 + 0.5 * 2000 * 0.09, 1e-9);
+  const double reference = midpoint(envelope, a, b, 2000000);
+  // Midpoint error: 5 breaks, h = 1.45e-6, slope jumps up to ~800 lb/in: far below 1e-9 relative.
+  EXPECT_NEAR(pad.jump_work(a, b), reference, 1e-9 * std::abs(reference));
+  EXPECT_NEAR(pad.jump_work(b, a), -pad.jump_work(a, b), 1e-12 * std::abs(reference));
+  EXPECT_NEAR(pad.jump_work(1.2, 1.5), 0.5 * (envelope(1.2) + envelope(1.5)) * 0.3, 1e-9);  // one segment: the trapezoid
 }
 
 TEST(CushionPad, WorkOverAnElasticPlasticCycleIsClosedForm) {

@@ -86,14 +86,6 @@ std::vector<double> CrushForce::breaks(double a, double b) const {
   return x;
 }
 
-double CrushForce::integral(double a, double b) const {
-  if (b < a) return -integral(b, a);
-  const std::vector<double> x = breaks(a, b);
-  double sum = 0;
-  for (std::size_t k = 1; k < x.size(); ++k) sum += 0.5 * ((*this)(x[k - 1]) + (*this)(x[k])) * (x[k] - x[k - 1]);
-  return sum;
-}
-
 CushionPad::CushionPad(const Model& model, int index) {
   const Cushion& c = model.cushions[static_cast<std::size_t>(index)];
   node_ = c.node;

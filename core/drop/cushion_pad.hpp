@@ -77,9 +77,6 @@ struct CrushForce {
   /// a, the breaks of the force strictly between a and b, and b, in increasing order (a <= b):
   /// F is linear between consecutive ones.
   std::vector<double> breaks(double a, double b) const;
-  /// The work of the envelope from compression a to b, the integral of F over [a, b] (negative
-  /// for b < a): exact, by the trapezoid rule on each linear segment.
-  double integral(double a, double b) const;
 };
 
 /// One linear piece of a pad's force law, F = a + s delta, and which piece it is: kNone (no

@@ -122,6 +122,14 @@ class DropRun {
     }
   }
 
+  // The largest of root functions `which` at (t, y); g is scratch of root_count().
+  double largest_root(double t, const Vector& y, const std::vector<std::size_t>& which, std::vector<double>& g) {
+    problem_.roots(t, y.data(), g.data());
+    double m = -std::numeric_limits<double>::infinity();
+    for (std::size_t k : which) m = std::max(m, g[k]);
+    return m;
+  }
+
   // A root function that rises through zero and falls back inside one step changes sign twice
   // between the integrator's root checks, which see only the ends of steps: a graze (a pad's
   // elastic line touching its envelope and leaving it again within an adams step, random seed
@@ -152,10 +160,7 @@ class DropRun {
     if (grazed.empty()) return false;
     auto largest = [&](double t) {
       integ.dense(t, 0, ys_);
-      problem_.roots(t, ys_.data(), g.data());
-      double m = -std::numeric_limits<double>::infinity();
-      for (std::size_t k : grazed) m = std::max(m, g[k]);
-      return m;
+      return largest_root(t, ys_, grazed, g);
     };
     const double tol = 100 * std::numeric_limits<double>::epsilon() * (std::abs(t_) + (t_ - t_prev));
     double a = t_prev, b = tm;
@@ -190,12 +195,7 @@ class DropRun {
     std::vector<std::size_t> watch;
     for (std::size_t k = 0; k < found.size(); ++k)
       if (found[k] > 0 && g[k] < 0) watch.push_back(k);
-    auto largest = [&](double t, const Vector& y) {
-      problem_.roots(t, y.data(), g.data());
-      double m = -std::numeric_limits<double>::infinity();
-      for (std::size_t k : watch) m = std::max(m, g[k]);
-      return m;
-    };
+    auto largest = [&](double t, const Vector& y) { return largest_root(t, y, watch, g); };
     Vector yb(y_.size());
     integ.dense(t_end, 0, yb);  // the step's end, exact (before integrate_to restarts)
     double a = t_prev, b = t_end, ga = largest(t_prev, y0_), gb = largest(t_end, yb);
