@@ -11,9 +11,9 @@ namespace dropgrid::app {
 namespace {
 
 Integrator integrator_of(const std::string& name) {
-  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4})
+  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact})
     if (name == integrator_name(i)) return i;
-  throw InputError("--integrator: unknown integrator '" + name + "' (expected bdf, adams, erk or rk4)");
+  throw InputError("--integrator: unknown integrator '" + name + "' (expected bdf, adams, erk, rk4 or exact)");
 }
 
 CushionLaw law_of(const std::string& name) {

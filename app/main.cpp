@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     c->add_option("--name", gen.name, "model name");
     c->add_option("--t-end", gen.t_end, "simulated time in s (default 0.02)")->check(CLI::PositiveNumber);
     c->add_option("--output-interval", gen.output_interval, "history interval in s (default 0.001)")->check(CLI::PositiveNumber);
-    c->add_option("--integrator", gen.integrator, "bdf (default), adams, erk or rk4");
+    c->add_option("--integrator", gen.integrator, "bdf (default), adams, erk, rk4 or exact");
     c->add_option("--law", gen.law, "cushion law: report (default) or elastic_plastic");
   };
   CLI::App* grid_cmd = generate_cmd->add_subcommand(

@@ -10,7 +10,8 @@ add_library(dropgrid_core
   model/partitioned_matrix.cpp
   structure/condensed_stiffness.cpp structure/dense_condensation.cpp structure/structural_system.cpp
   structure/modal_analysis.cpp
-  ode/time_integrator.cpp ode/sundials/vector_kernels.cpp
+  ode/time_integrator.cpp ode/sundials/vector_kernels.cpp ode/damped_mode.cpp ode/piece_propagator.cpp
+  ode/exact_integrator.cpp
   drop/cushion_pad.cpp drop/drop_problem.cpp drop/massless_resolver.cpp drop/run_tracker.cpp drop/event_window.cpp drop/drop_simulation.cpp)
 add_library(dropgrid::core ALIAS dropgrid_core)
 target_include_directories(dropgrid_core PUBLIC

@@ -7,6 +7,7 @@
 #include "core/linalg/conjugate_gradient.hpp"
 #include "core/linalg/sparse_kernels.hpp"
 #include "core/model/assembly.hpp"
+#include "core/ode/exact_integrator.hpp"
 
 namespace dropgrid {
 
@@ -44,6 +45,9 @@ DropProblem::DropProblem(StructuralSystem& system)
                            " softens somewhere: the static problem would have no unique solution; give the node mass");
     massless_pads_.push_back(static_cast<int>(p));
   }
+  if (model.analysis.integrator == Integrator::exact && n1_ > ExactIntegrator::kMaxDofs)
+    throw ModelError("analysis.integrator", "exact solves models of up to " + std::to_string(ExactIntegrator::kMaxDofs) +
+                                                " massed DOFs and this one has " + std::to_string(n1_) + ": use bdf or erk");
   const bool massless_pads = !massless_pads_.empty();
   piece_.assign(pads_.size(), {0.0, 0.0});
   factored_s_.assign(massless_pads_.size(), 0.0);
@@ -75,6 +79,19 @@ DropProblem::DropProblem(StructuralSystem& system)
     return g;
   };
   gershgorin_k_ = gershgorin(cs_->blocks().k11);
+
+  // Whether a uniform vertical translation strains nothing (no spring to the ground): K t = 0.
+  const int na = dofs.n_active();
+  is_w_.resize(static_cast<std::size_t>(na));
+  Vector t(na);
+  for (int i = 0; i < na; ++i) {
+    is_w_[static_cast<std::size_t>(i)] = dofs.dof(i).dof == Dof::w;
+    t(i) = is_w_[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+  }
+  const SparseMatrix& kl = system.stiffness_lower();
+  const Vector kt = kl.selfadjointView<Eigen::Lower>() * t;
+  const double kmax = kl.size() > 0 ? kl.diagonal().cwiseAbs().maxCoeff() : 0.0;
+  translation_free_ = kt.cwiseAbs().maxCoeff() <= 1e-12 * kmax;
   if (has_dashpots_) gershgorin_c_ = gershgorin(c_d_);
 }
 
@@ -316,6 +333,65 @@ void DropProblem::massless_displacements(const double* const* y, int count, Eige
   massless_factor().solve(out.data(), out.data(), count);
 }
 
+Eigen::MatrixXd DropProblem::dense_condensed(BlockCholesky& factor, bool with_pads) const {
+  const PartitionedMatrix& b = cs_->blocks();
+  Eigen::MatrixXd k = Eigen::MatrixXd(b.k11);
+  if (n2_ > 0) {
+    const Eigen::MatrixXd k21 = Eigen::MatrixXd(b.k21);
+    Eigen::MatrixXd x = k21;
+    factor.solve(x.data(), x.data(), n1_);
+    // One step of iterative refinement: X = K22'⁻¹ K21 to the accuracy of its residual.
+    Eigen::MatrixXd r = k21;
+    r.noalias() -= b.k22_lower.selfadjointView<Eigen::Lower>() * x;
+    if (with_pads)
+      for (int p : massless_pads_) r.row(pad_eq_[static_cast<std::size_t>(p)] - n1_) -= piece_[static_cast<std::size_t>(p)].second * x.row(pad_eq_[static_cast<std::size_t>(p)] - n1_);
+    factor.solve(r.data(), r.data(), n1_);
+    x += r;
+    k.noalias() -= b.k12 * x;
+  }
+  return 0.5 * (k + k.transpose());
+}
+
+Eigen::MatrixXd DropProblem::damping_matrix() {
+  Eigen::MatrixXd c = Eigen::MatrixXd(c_d_);
+  c.diagonal() += alpha_ * m_;
+  if (beta_ != 0) c += beta_ * dense_condensed(const_cast<BlockCholesky&>(cs_->k22_factor()), false);
+  return c;
+}
+
+std::vector<double> DropProblem::stiffness_key() {
+  std::vector<double> key(pads_.size());
+  for (std::size_t p = 0; p < pads_.size(); ++p) key[p] = pad_eq_[p] < n1_ ? pads_[p].tangent() : piece_[p].second;
+  return key;
+}
+
+Eigen::MatrixXd DropProblem::piece_stiffness() {
+  Eigen::MatrixXd k = dense_condensed(massless_factor(), pads_stiffen_);
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) k(pad_eq_[p], pad_eq_[p]) += pads_[p].tangent();
+  return k;
+}
+
+Vector DropProblem::piece_force() {
+  // f* = f1 - K12 K22'⁻¹ f2 with the pads' constants (total_force at q = 0), the solve refined
+  // once as in dense_condensed.
+  const std::vector<double> zero(static_cast<std::size_t>(n1_), 0.0);
+  total_force(zero.data(), f_);
+  Vector f = f_.head(n1_);
+  if (n2_ > 0) {
+    const PartitionedMatrix& b = cs_->blocks();
+    BlockCholesky& factor = massless_factor();
+    const Vector f2 = f_.tail(n2_);
+    Vector x = factor.solve(f2);
+    Vector r = f2 - b.k22_lower.selfadjointView<Eigen::Lower>() * x;
+    if (pads_stiffen_)
+      for (int p : massless_pads_) r(pad_eq_[static_cast<std::size_t>(p)] - n1_) -= piece_[static_cast<std::size_t>(p)].second * x(pad_eq_[static_cast<std::size_t>(p)] - n1_);
+    x += factor.solve(r);
+    f.noalias() -= b.k12 * x;
+  }
+  return f;
+}
+
 double DropProblem::kinetic_energy(const double* y) const {
   const Eigen::Map<const Vector> v(y + n1_, n1_);
   return 0.5 * v.dot(m_.cwiseProduct(v));
@@ -330,11 +406,25 @@ double DropProblem::pad_work(int p, const Vector& u) const {
 
 double DropProblem::strain_energy(const Vector& u) const {
   const SparseMatrix& k = system_->stiffness_lower();
-  // uᵀ K u from the lower triangle: 2 * sum of off-diagonal products + diagonal ones.
+  // uᵀ K u from the lower triangle: 2 * sum of off-diagonal products + diagonal ones, of the
+  // displacements less their mean vertical translation where that strains nothing: a drop moves
+  // the structure far more than it deforms it, and ½ uᵀ K u of the whole motion is the small
+  // difference of large terms (on M37, 1e-12 of the initial energy in round-off).
+  double shift = 0;
+  if (translation_free_) {
+    int count = 0;
+    for (int i = 0; i < u.size(); ++i)
+      if (is_w_[static_cast<std::size_t>(i)]) {
+        shift += u(i);
+        ++count;
+      }
+    shift /= std::max(count, 1);
+  }
+  auto d = [&](int i) { return is_w_[static_cast<std::size_t>(i)] ? u(i) - shift : u(i); };
   double s = 0;
   for (int j = 0; j < k.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(k, j); it; ++it)
-      s += (it.row() == j ? 1.0 : 2.0) * it.value() * u(it.row()) * u(j);
+      s += (it.row() == j ? 1.0 : 2.0) * it.value() * d(static_cast<int>(it.row())) * d(j);
   return 0.5 * s;
 }
 

@@ -51,7 +51,7 @@
 #include <vector>
 
 #include "core/drop/cushion_pad.hpp"
-#include "core/ode/ode_system.hpp"
+#include "core/ode/piecewise_linear_system.hpp"
 #include "core/structure/structural_system.hpp"
 
 namespace dropgrid {
@@ -68,7 +68,7 @@ struct Kinematics {
   Vector u, v, a;
 };
 
-class DropProblem final : public OdeSystem {
+class DropProblem final : public PiecewiseLinearSystem {
  public:
   explicit DropProblem(StructuralSystem& system);
 
@@ -124,6 +124,17 @@ class DropProblem final : public OdeSystem {
   int pad_equation(int p) const { return pad_eq_[static_cast<std::size_t>(p)]; }
   double pad_force(int p, double w) const { return pads_[static_cast<std::size_t>(p)].force(pads_[static_cast<std::size_t>(p)].compression(w)); }
 
+  // The linear piece in force, for the exact integrator (PiecewiseLinearSystem): M*, C* and
+  // K* dense (K*'s massless pads with their pieces' stiffnesses, its massed pads' on its
+  // diagonal), f* the constant part of the right-hand side.
+  int dof_count() const override { return n1_; }
+  Vector mass_diagonal() const override { return m_; }
+  Eigen::MatrixXd damping_matrix() override;
+  std::vector<double> stiffness_key() override;
+  Eigen::MatrixXd piece_stiffness() override;
+  Vector piece_force() override;
+  int damping_energy_index() const override { return damping_index(); }
+
   double kinetic_energy(const double* y) const;
   /// Work of gravity and the loads up to displacements u (every active DOF).
   double external_work(const Vector& u) const;
@@ -172,6 +183,9 @@ class DropProblem final : public OdeSystem {
   // Whether q2 lies on the pieces ids (to contact_tol_ at a border).
   bool on_pieces(const Vector& q2, const std::vector<double>& delta0, const std::vector<int>& ids) const;
   BlockCholesky& massless_factor();
+  // K11 - K12 F⁻¹ K21, dense, for the factor F of K22 (with_pads: of K22 + the massless pads'
+  // stiffnesses).
+  Eigen::MatrixXd dense_condensed(BlockCholesky& factor, bool with_pads) const;
   // y = K*' x with the current massless factor (K22 with the massless pads' stiffnesses).
   void apply_condensed(const double* x, double* y);
   // Tangents of the pads on massed DOFs at the last right-hand side, as a diagonal (n1).
@@ -219,6 +233,8 @@ class DropProblem final : public OdeSystem {
   bool need_v2_;
   double initial_kinetic_ = 0;
   double start_ramp_work_ = 0;
+  std::vector<char> is_w_;          // by active DOF: whether it is a w
+  bool translation_free_ = false;    // a uniform w translation strains nothing (strain_energy)
   std::vector<double> jump_work_;  // by pad: its work in the last jump of the massless DOFs  // f2 . q2(0+) / 2: the loads on massless DOFs ramp up in the start's jump
 
   // Scratch (this object is not thread-safe).

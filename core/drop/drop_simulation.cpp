@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/drop/event_window.hpp"
 #include "core/error.hpp"
+#include "core/ode/exact_integrator.hpp"
 
 namespace dropgrid {
 
@@ -70,7 +72,8 @@ class DropRun {
   DropResult run() {
     const auto wall_start = std::chrono::steady_clock::now();
     start();
-    TimeIntegrator integ(problem_, integrator_options(an_), 0.0, y_);
+    const std::unique_ptr<Stepper> stepper = make_stepper();
+    Stepper& integ = *stepper;
     EventWindow window(problem_, integ, an_.event_window, an_.t_end);
     try {
       while (t_ < an_.t_end - eps_t_) advance(integ, window);
@@ -87,6 +90,11 @@ class DropRun {
   }
 
  private:
+  std::unique_ptr<Stepper> make_stepper() {
+    if (an_.integrator == Integrator::exact) return std::make_unique<ExactIntegrator>(problem_, integrator_options(an_), 0.0, y_);
+    return std::make_unique<TimeIntegrator>(problem_, integrator_options(an_), 0.0, y_);
+  }
+
   // The state at t = 0, its events and the first history row.
   void start() {
     std::vector<PadEvent> events;
@@ -103,7 +111,7 @@ class DropRun {
   }
 
   // One integrator step: the rows inside it, its peaks, and the events at its end.
-  void advance(TimeIntegrator& integ, EventWindow& window) {
+  void advance(Stepper& integ, EventWindow& window) {
     const double t_prev = t_;
     y0_ = y_;
     yd0_ = ydot_;
@@ -137,7 +145,7 @@ class DropRun {
   // both ends and at or above it there crossed inside. Its first crossing is located on the
   // dense output by bisection and is the step's end and its root, as if the integrator had
   // found it (t_hi: the bracket's end). Returns whether there was one.
-  bool find_graze(TimeIntegrator& integ, double t_prev, std::vector<int>& found, double& t_hi) {
+  bool find_graze(Stepper& integ, double t_prev, std::vector<int>& found, double& t_hi) {
     const auto n = static_cast<std::size_t>(problem_.root_count());
     if (n == 0 || !(t_ - t_prev > 1e-6 * an_.output_interval)) return false;
     if (!g_end_valid_ || g_end_t_ != t_prev) {
@@ -188,7 +196,7 @@ class DropRun {
   // found: those below zero at the step's start and at or above it there (another root may
   // cross first on the steps than on the interpolant, or later), and those given that did not
   // start the step below zero (an event window's pending ones).
-  std::vector<int> refine_root(TimeIntegrator& integ, double t_prev, double t_end, const std::vector<int>& found) {
+  std::vector<int> refine_root(Stepper& integ, double t_prev, double t_end, const std::vector<int>& found) {
     std::vector<double> g(static_cast<std::size_t>(problem_.root_count()));
     problem_.roots(t_prev, y0_.data(), g.data());
     const std::vector<double> g0 = g;
@@ -240,7 +248,7 @@ class DropRun {
 
   // Rows strictly inside the step (and at its end unless an event happens there: those rows
   // show the state after it), from the integrator's dense output.
-  void emit_rows_inside(TimeIntegrator& integ, double t_prev, bool change) {
+  void emit_rows_inside(Stepper& integ, double t_prev, bool change) {
     while (clock_.due(t_, eps_t_)) {
       const double tr = clock_.time();
       if (change && tr >= t_ - eps_t_) break;
@@ -253,20 +261,23 @@ class DropRun {
 
   // Peaks inside the step (the interpolant's derivative is not used inside steps so short that
   // its differences would be rounding) and at its end.
-  void sample_step(TimeIntegrator& integ, double t_prev) {
+  void sample_step(Stepper& integ, double t_prev) {
     integ.dense(t_, 1, ydot_);
     if (t_ - t_prev > 1e-6 * an_.output_interval) {
       const double tm = 0.5 * (t_prev + t_);
       integ.dense(tm, 0, ys_);
       integ.dense(tm, 1, yds_);
-      track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data());
+      double probe[4];
+      const bool exact = integ.exact_motion(t_, 0, probe);
+      track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data(), !exact);
+      if (exact) track_.exact_peaks_in_step(t_prev, t_, [&](double t, int eq, double* out) { integ.exact_motion(t, eq, out); });
     }
     track_.sample(y_.data(), ydot_.data(), nullptr);
   }
 
   // Applies the roots at t, restarts the integrator there, samples the state just after the
   // event and writes the rows due at t.
-  void restart_at_event(TimeIntegrator& integ, const std::vector<int>& found) {
+  void restart_at_event(Stepper& integ, const std::vector<int>& found) {
     for (const PadEvent& e : problem_.handle_roots(t_, y_.data(), found.data())) report(e);
     integ.reinit(t_, y_);
     ++result_.restarts;

@@ -4,7 +4,7 @@
 
 namespace dropgrid {
 
-EventWindow::EventWindow(const DropProblem& problem, TimeIntegrator& integrator, double window, double t_end)
+EventWindow::EventWindow(const DropProblem& problem, Stepper& integrator, double window, double t_end)
     : problem_(problem), integrator_(integrator), window_(window), t_end_(t_end),
       pending_(static_cast<std::size_t>(problem.root_count()), 0) {}
 

@@ -14,7 +14,7 @@ namespace dropgrid {
 
 class EventWindow {
  public:
-  EventWindow(const DropProblem& problem, TimeIntegrator& integrator, double window, double t_end);
+  EventWindow(const DropProblem& problem, Stepper& integrator, double window, double t_end);
 
   /// The roots to apply at time t after a step that returned r (empty: none), the waiting stops
   /// included when the window ends here; sets the integrator's stop time to the window's end
@@ -27,7 +27,7 @@ class EventWindow {
   void close(std::vector<int>& found);
 
   const DropProblem& problem_;
-  TimeIntegrator& integrator_;
+  Stepper& integrator_;
   double window_, t_end_;
   std::vector<int> pending_;
   bool has_pending_ = false;

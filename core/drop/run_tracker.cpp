@@ -1,6 +1,7 @@
 #include "core/drop/run_tracker.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace dropgrid {
@@ -89,9 +90,9 @@ void RunTracker::sample_members(const Kinematics& k) {
 }
 
 void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
-                               const double* yd1) {
+                               const double* yd1, bool massed) {
   const int n1 = p_.n1();
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+  for (std::size_t i = 0; i < nodes_.size() && massed; ++i) {
     const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
     if (eq < 0 || eq >= n1) continue;
     const double w = vertex(y0[eq], ym[eq], y1[eq]);
@@ -108,6 +109,7 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
       massless_pads = true;
       continue;
     }
+    if (!massed) continue;
     const CushionPad& pad = p_.pads()[i];
     pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(ym[eq]), pad.crush(vertex(y0[eq], ym[eq], y1[eq]))});
   }
@@ -120,6 +122,66 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
     const CushionPad& pad = p_.pads()[i];
     const double w0 = q2_steps_(e2, 0), wm = q2_steps_(e2, 1), w1 = q2_steps_(e2, 2);
     pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(wm), pad.crush(vertex(w0, wm, w1))});
+  }
+}
+
+void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion) {
+  const int n1 = p_.n1();
+  const double tm = 0.5 * (t0 + t1);
+  const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
+  // The state where component k (1: v, 3: jerk) of DOF eq crosses zero inside [a, b], whose
+  // ends have opposite signs sa, sb of it.
+  auto crossing = [&](int eq, int k, double a, double fa, double b, double fb, double* s) {
+    int side = 0;
+    for (int iter = 0; iter < 100 && b - a > tol; ++iter) {
+      double t = b - fb * (b - a) / (fb - fa);
+      if (!(t > a && t < b)) t = 0.5 * (a + b);
+      motion(t, eq, s);
+      if ((s[k] > 0) == (fb > 0)) {
+        b = t;
+        fb = s[k];
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      } else {
+        a = t;
+        fa = s[k];
+        if (side == 1) fb *= 0.5;
+        side = 1;
+      }
+    }
+    motion(0.5 * (a + b), eq, s);
+  };
+  auto each_pad_on = [&](int eq, double w) {
+    for (std::size_t i = 0; i < pads_.size(); ++i)
+      if (p_.pad_equation(static_cast<int>(i)) == eq) pads_[i].max_crush = std::max(pads_[i].max_crush, p_.pads()[i].crush(w));
+  };
+  // Extrema of DOF eq: of w where v (k = 1) crosses zero, of a where the jerk (k = 3) does.
+  auto extrema = [&](int eq, NodePeaks* node) {
+    double s0[4], sm[4], s1[4], s[4];
+    motion(t0, eq, s0);
+    motion(tm, eq, sm);
+    motion(t1, eq, s1);
+    for (int k : {1, 3}) {
+      const double* ends[3] = {s0, sm, s1};
+      const double times[3] = {t0, tm, t1};
+      for (int h = 0; h < 2; ++h) {
+        const double fa = ends[h][k], fb = ends[h + 1][k];
+        if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
+        crossing(eq, k, times[h], fa, times[h + 1], fb, s);
+        if (node) peak(*node, s[0], s[2]);
+        if (k == 1) each_pad_on(eq, s[0]);
+      }
+    }
+  };
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
+    if (eq >= 0 && eq < n1) extrema(eq, &nodes_[i]);
+  }
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    const int eq = p_.pad_equation(static_cast<int>(i));
+    const bool output = std::any_of(model_.output_nodes.begin(), model_.output_nodes.end(),
+                                    [&](int n) { return dofs_.index(n, Dof::w) == eq; });
+    if (eq < n1 && !output) extrema(eq, nullptr);
   }
 }
 

@@ -31,6 +31,7 @@ const char* integrator_name(Integrator integrator) {
     case Integrator::adams: return "adams";
     case Integrator::erk: return "erk";
     case Integrator::rk4: return "rk4";
+    case Integrator::exact: return "exact";
   }
   return "?";
 }

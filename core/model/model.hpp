@@ -14,7 +14,7 @@ namespace dropgrid {
 
 enum class UnitSystem { ips, si };
 enum class CushionLaw { report, elastic_plastic };
-enum class Integrator { bdf, adams, erk, rk4 };
+enum class Integrator { bdf, adams, erk, rk4, exact };
 /// How bdf/adams solve their Newton systems: `automatic` by conjugate gradients without a
 /// factorization where the step is small enough for it to pay, else by CHOLMOD; `direct` always
 /// by CHOLMOD.

@@ -277,6 +277,7 @@ struct TimeIntegrator::Impl {
 TimeIntegrator::TimeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0, const Vector& y0)
     : impl_(std::make_unique<Impl>()) {
   if (options.method == Integrator::rk4 && !options.h) throw UsageError("TimeIntegrator: rk4 needs a step h");
+  if (options.method == Integrator::exact) throw UsageError("TimeIntegrator: exact is ExactIntegrator's");
   impl_->system = &system;
   impl_->options = options;
   impl_->t_stop = options.t_stop;

@@ -28,6 +28,7 @@
 #include "core/linalg/sparse_types.hpp"
 #include "core/model/model.hpp"
 #include "core/ode/ode_system.hpp"
+#include "core/ode/stepper.hpp"
 
 namespace dropgrid {
 
@@ -43,27 +44,18 @@ struct IntegratorOptions {
   bool iterative_newton = true;  // ask OdeSystem::newton_solve_iterative first (bdf, adams)
 };
 
-struct IntegratorStats {
-  long steps = 0, rhs_evals = 0, newton_setups = 0;
-  long iterative_solves = 0;  // Newton systems the OdeSystem solved without the matrix
-  long linear_iterations = 0;  // their iterations in all (filled in by the problem's owner)
-  long recoverable_failures = 0;  // callbacks that threw RecoverableError (each cost a retry)
-};
-
-enum class StepResult { step, root, stop };
-
-class TimeIntegrator {
+class TimeIntegrator final : public Stepper {
  public:
   TimeIntegrator(OdeSystem& system, const IntegratorOptions& options, double t0, const Vector& y0);
-  ~TimeIntegrator();
+  ~TimeIntegrator() override;
   TimeIntegrator(const TimeIntegrator&) = delete;
   TimeIntegrator& operator=(const TimeIntegrator&) = delete;
 
   /// Restarts at (t, y) after a change of the right-hand side (an event).
-  void reinit(double t, const Vector& y);
+  void reinit(double t, const Vector& y) override;
   /// Takes one internal step; t and y become its end, or the root, or t_stop. Throws SolverError
   /// with SUNDIALS's reason when the step fails.
-  StepResult step(double& t, Vector& y);
+  StepResult step(double& t, Vector& y) override;
   /// The state at t1 integrated from (t0, y0) with the method itself, without root-finding,
   /// for a root at t1 found inside a step from (t0, y0): `erk`'s dense output is a cubic, of
   /// lower order than its steps, and a restart from the cubic's state at a root carries the
@@ -71,19 +63,19 @@ class TimeIntegrator {
   /// against 3e-8). Returns false, touching nothing, for the other methods (CVODE's
   /// interpolant is of the order of its steps; rk4 keeps its fixed step). The caller restarts
   /// at (t1, y) with reinit.
-  bool integrate_to(double t0, const Vector& y0, double t1, Vector& y);
+  bool integrate_to(double t0, const Vector& y0, double t1, Vector& y) override;
   /// Whether integrate_to refines the states at roots (adaptive erk).
-  bool refines_roots() const;
+  bool refines_roots() const override;
   /// k-th derivative (k = 0, 1) of the interpolant at t inside the last step.
-  void dense(double t, int k, Vector& out);
+  void dense(double t, int k, Vector& out) override;
   /// Which root functions crossed at the last root (+1 rising, -1 falling, 0 none).
-  std::vector<int> roots_found();
+  std::vector<int> roots_found() override;
   /// Never step past t (until the next call; at most options.t_stop). t must not be behind
   /// internal_time().
-  void set_stop_time(double t);
+  void set_stop_time(double t) override;
   /// The end of the last internal step (after a root it is ahead of the root).
-  double internal_time() const;
-  IntegratorStats stats() const;
+  double internal_time() const override;
+  IntegratorStats stats() const override;
 
  private:
   struct Impl;

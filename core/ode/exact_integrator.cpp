@@ -1,0 +1,121 @@
+#include "core/ode/exact_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace dropgrid {
+
+ExactIntegrator::ExactIntegrator(PiecewiseLinearSystem& system, const IntegratorOptions& options, double t0, const Vector& y0)
+    : system_(system), options_(options), n_(system.dof_count()), m_(system.mass_diagonal()), c_(system.damping_matrix()),
+      damped_(c_.size() > 0 && c_.cwiseAbs().maxCoeff() > 0), damping_index_(system.damping_energy_index()),
+      t_stop_(options.t_stop) {
+  if (n_ > kMaxDofs)
+    throw UsageError("ExactIntegrator: " + std::to_string(n_) + " DOFs, more than kMaxDofs = " + std::to_string(kMaxDofs));
+  g_.resize(static_cast<std::size_t>(system.root_count()));
+  found_.assign(g_.size(), 0);
+  scratch_.resize(system.size());
+  reinit(t0, y0);
+}
+
+void ExactIntegrator::reinit(double t, const Vector& y) {
+  std::vector<double> key = system_.stiffness_key();
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    it = cache_.emplace(std::move(key), std::make_unique<PiecePropagator>(m_, c_, system_.piece_stiffness())).first;
+    ++stats_.propagators;
+  }
+  piece_ = it->second.get();
+  trajectory_ = PiecePropagator::Trajectory(*piece_, y.data(), y.data() + n_, system_.piece_force());
+  t_piece_ = t;
+  y_piece_ = y;
+  t_ = t;
+  const double w = piece_->highest_frequency();
+  h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : std::numeric_limits<double>::infinity();
+  system_.roots(t, y.data(), g_.data());
+}
+
+void ExactIntegrator::state_at(double t, Vector& y) const {
+  y = y_piece_;
+  double work = 0;
+  trajectory_.at(t - t_piece_, y.data(), y.data() + n_, damped_ ? &work : nullptr);
+  if (damped_ && damping_index_ >= 0) y(damping_index_) += work;
+}
+
+void ExactIntegrator::dense(double t, int k, Vector& out) {
+  if (k == 0) return state_at(t, out);
+  if (k != 1) throw UsageError("ExactIntegrator::dense: k must be 0 or 1");
+  state_at(t, scratch_);
+  out.resize(scratch_.size());
+  system_.rhs(t, scratch_.data(), out.data());  // exact: the solution satisfies the equations
+}
+
+void ExactIntegrator::set_stop_time(double t) { t_stop_ = std::min(t, options_.t_stop); }
+
+double ExactIntegrator::largest_root(double t, const std::vector<std::size_t>& which, Vector& y, std::vector<double>& g) {
+  state_at(t, y);
+  system_.roots(t, y.data(), g.data());
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t k : which) m = std::max(m, g[k]);
+  return m;
+}
+
+StepResult ExactIntegrator::step(double& t, Vector& y) {
+  if (options_.max_steps > 0 && stats_.steps >= options_.max_steps)
+    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(options_.max_steps) + " steps");
+  const double t0 = t_;
+  double t1 = std::min(t0 + h_, t_stop_);
+  if (t_stop_ - t1 < 1e-12 * std::max(1.0, std::abs(t_stop_))) t1 = t_stop_;
+  std::vector<double> g(g_.size());
+  state_at(t1, y);
+  system_.roots(t1, y.data(), g.data());
+  ++stats_.steps;
+  std::vector<std::size_t> crossed;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (g_[k] < 0 && g[k] >= 0) crossed.push_back(k);
+  if (crossed.empty()) {
+    t_ = t = t1;
+    g_ = g;
+    std::fill(found_.begin(), found_.end(), 0);
+    return t1 >= t_stop_ ? StepResult::stop : StepResult::step;
+  }
+  // Regula falsi (Illinois) on the largest of the crossed root functions, bracketed by the step.
+  double a = t0, b = t1, ga = -std::numeric_limits<double>::infinity(), gb = ga;
+  for (std::size_t k : crossed) {
+    ga = std::max(ga, g_[k]);
+    gb = std::max(gb, g[k]);
+  }
+  const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
+  Vector ym(y.size());
+  std::vector<double> gm_all(g.size());
+  int side = 0;
+  Vector yb = y;
+  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
+    double tm = b - gb * (b - a) / (gb - ga);
+    if (!(tm > a && tm < b)) tm = 0.5 * (a + b);
+    const double gm = largest_root(tm, crossed, ym, gm_all);
+    if (gm >= 0) {
+      b = tm;
+      gb = gm;
+      yb = ym;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = tm;
+      ga = gm;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  y = yb;
+  system_.roots(b, y.data(), g.data());
+  for (std::size_t k = 0; k < g.size(); ++k) found_[k] = g_[k] < 0 && g[k] >= 0 ? 1 : 0;
+  g_ = g;
+  t_ = t = b;
+  return StepResult::root;
+}
+
+}  // namespace dropgrid

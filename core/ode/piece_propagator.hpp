@@ -1,0 +1,84 @@
+// PiecePropagator: the exact solution of one linear piece M q'' + C q' + K q = f (M diagonal,
+// C and K symmetric, f constant), from any start, at any time.
+//
+// The modes of (K, M) decouple it: q = Phi eta with Phi M-orthonormal, Phi' K Phi = diag(k_j)
+// (k_j = omega_j²). Where Phi' C Phi is diagonal too (no damping, Rayleigh damping of the same
+// K, or dashpots that happen to be proportional) each mode is one DampedMode, solved in closed
+// form. Otherwise (dashpots, or Rayleigh's beta with pads that stiffen K) the flexible modes
+// stay coupled through the damping and are solved as the first-order system
+//
+//   z' = B z + r,  z = [eta; eta'],  B = [0 I; -diag(k) -Phi' C Phi],  r = [0; Phi' f],
+//
+// by its complex eigen-decomposition B = V diag(lambda) V^-1 (the exponential of the
+// first-order matrix): z(t) = z_s + Re(V e^(lambda t) V^-1 (z0 - z_s)), z_s = [k^-1 Phi' f; 0].
+// Rigid-body modes (k_j within kRigid of the largest k, so zero to the eigensolver's round-off)
+// are solved as DampedModes in both cases; the damping must not couple them to the others
+// (it cannot for Rayleigh damping, or for dashpots between nodes that move together in them).
+//
+// The damping's work is exact too: with H = sum_j 1/2 eta_j'² + 1/2 k_j eta_j² - p_j eta_j,
+// H' = -eta' (Phi' C Phi) eta' = -v' C v along the solution, so the work over an interval is
+// H's fall over it.
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <vector>
+
+#include "core/linalg/sparse_types.hpp"
+#include "core/ode/damped_mode.hpp"
+
+namespace dropgrid {
+
+class PiecePropagator {
+ public:
+  /// k_j within this fraction of the largest |k| are rigid-body modes (k = 0).
+  static constexpr double kRigid = 1e-10;
+
+  /// Decomposes the piece (O(n³)). Throws SolverError where the damping couples a rigid-body
+  /// mode to the others or the first-order matrix is too close to defective to be decomposed.
+  PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, const Eigen::MatrixXd& k);
+
+  int size() const { return static_cast<int>(m_.size()); }
+  /// Whether the modes are uncoupled (every mode a DampedMode).
+  bool classical() const { return coupled_.empty(); }
+  /// The largest circular frequency of the piece, sqrt(max k_j) (over |lambda| where coupled).
+  double highest_frequency() const { return omega_max_; }
+  const Eigen::MatrixXd& modes() const { return phi_; }
+  const std::vector<DampedMode>& modal_equations() const { return modes_; }
+
+  /// The solution of this piece from (q0, v0) at time 0 under the load f.
+  class Trajectory {
+   public:
+    Trajectory() = default;
+    Trajectory(const PiecePropagator& piece, const double* q0, const double* v0, const Vector& f);
+    /// q and v (n each) at time tau after the start, and (where work is given) the damping's
+    /// work from the start to tau.
+    void at(double tau, double* q, double* v, double* work = nullptr) const;
+    /// DOF i's displacement, velocity, acceleration and jerk at tau: out[0..3].
+    void motion(double tau, int i, double* out) const;
+    bool empty() const { return piece_ == nullptr; }
+
+   private:
+    void modal_at(double tau, Vector& eta, Vector& deta) const;
+    const PiecePropagator* piece_ = nullptr;
+    Vector eta0_, deta0_, p_;
+    Eigen::VectorXcd a_;  // coupled modes: V^-1 (z0 - z_s)
+    double h0_ = 0;       // H at the start
+    mutable Vector eta_, deta_, d2_, d3_;
+  };
+
+ private:
+  friend class Trajectory;
+  double energy(const Vector& eta, const Vector& deta, const Vector& p) const;
+
+  Vector m_;
+  Eigen::MatrixXd cm_;              // Phi' C Phi
+  Eigen::MatrixXd phi_;             // modes, M-orthonormal (columns)
+  std::vector<DampedMode> modes_;   // per mode (the coupled ones with their k only)
+  std::vector<int> coupled_;        // modes solved by the first-order block (empty: classical)
+  Eigen::MatrixXcd v_, v_inv_;      // its eigenvectors (2 x coupled) and their inverse
+  Eigen::VectorXcd lambda_;
+  double omega_max_ = 0;
+};
+
+}  // namespace dropgrid
