@@ -72,6 +72,7 @@ dropgrid_add_test(test_drop test_drop.cpp)
 dropgrid_add_test(test_m37_exact test_m37_exact.cpp)
 dropgrid_add_test(test_cushion_cases test_cushion_cases.cpp)
 dropgrid_add_test(test_cushion_pad test_cushion_pad.cpp)
+dropgrid_add_test(test_exact_integrator test_exact_integrator.cpp)
 dropgrid_add_test(test_properties test_properties.cpp)
 dropgrid_add_test(test_newton_solvers test_newton_solvers.cpp)
 dropgrid_cli_test(solver_failure STATUS 1 FILE out/summary.json

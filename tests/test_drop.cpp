@@ -94,7 +94,7 @@ TEST_P(EveryIntegrator, SingleMassOnConstantForcePad) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, EveryIntegrator,
-                         ::testing::Values(Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4),
+                         ::testing::Values(Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact),
                          [](const auto& info_) { return std::string(integrator_name(info_.param)); });
 
 
@@ -109,23 +109,53 @@ DropResult run_m37(const char* file, Integrator integrator) {
   return simulate(p, {});
 }
 
-TEST(M37, AllIntegratorsAgree) {
-  // Independent methods (BDF and Adams with their error control at rtol 1e-8, adaptive
-  // Dormand-Prince, fixed-step RK4 with h = 2 us whose error ~ (h/T)^4 is below 1e-8 for the
-  // 700 Hz mode): stop times to 1e-6 s and peak decelerations to 1e-3 relative, as the issue asks.
-  const DropResult ref = run_m37("m37.yaml", Integrator::bdf);
-  ASSERT_TRUE(ref.complete) << ref.failure;
-  for (Integrator i : {Integrator::adams, Integrator::erk, Integrator::rk4}) {
-    const DropResult r = run_m37("m37.yaml", i);
-    ASSERT_TRUE(r.complete) << integrator_name(i) << ": " << r.failure;
-    for (std::size_t p = 0; p < ref.pads.size(); ++p) {
-      ASSERT_TRUE(r.pads[p].stop_time && ref.pads[p].stop_time);
-      EXPECT_NEAR(*r.pads[p].stop_time, *ref.pads[p].stop_time, 1e-6) << integrator_name(i) << " pad " << ref.pads[p].node_id;
+DropResult run_m37_at(Integrator integrator, double rtol) {
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  Model& m = l.model;
+  m.analysis.integrator = integrator;
+  m.analysis.rtol = rtol;
+  m.analysis.atol = 1e-2 * rtol;
+  m.analysis.h = 2e-6;  // rk4: well inside the stability limit of the stiffest mode (M5, ~700 Hz)
+  StructuralSystem s(m);
+  DropProblem p(s);
+  return simulate(p, {});
+}
+
+TEST(M37, EveryIntegratorConvergesToTheExactSolution) {
+  // exact is the oracle (its own checks: test_exact_integrator.cpp and the closed forms here).
+  // Each SUNDIALS method at rtol 1e-6, 1e-8 and 1e-10 must be within bounds derived from that
+  // rtol: stop times within 50 rtol t_end, largest crushes within 100 rtol, peak decelerations
+  // within 1e5 rtol. Accelerations are the equations' output, not a state under error control:
+  // the peaks are those of the 700 Hz cantilevers M5 and M6, whose amplitude is ~1e-4 of the
+  // drop's displacement scale, so their relative error is rtol amplified ~1e4 (measured: bdf
+  // 1.2e-4 at rtol 1e-8, adams and erk 4e-6; stop times 2.3e-9, 7e-11, 5e-11 s; crushes 1.4e-10,
+  // 1.5e-10, 3e-12). rk4 with h = 2 us: within (omega h)^4 = 5e-9 for omega = 4300 rad/s, of
+  // t_end for times (measured 6e-14 s, crush 1.3e-12, peak 5.6e-11).
+  const DropResult ex = run_m37_at(Integrator::exact, 1e-8);
+  ASSERT_TRUE(ex.complete) << ex.failure;
+  EXPECT_LT(ex.energy.balance_error, 1e-12);
+  const double t_end = 0.04;
+  struct Run {
+    Integrator i;
+    double rtol, time_tol, crush_tol, peak_tol;
+  };
+  std::vector<Run> runs;
+  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk})
+    for (double rtol : {1e-6, 1e-8, 1e-10}) runs.push_back({i, rtol, 50 * rtol * t_end, 100 * rtol, 1e5 * rtol});
+  const double rk4 = std::pow(4300 * 2e-6, 4);
+  runs.push_back({Integrator::rk4, 1e-8, rk4 * t_end, rk4, rk4});
+  for (const Run& run : runs) {
+    const DropResult r = run_m37_at(run.i, run.rtol);
+    SCOPED_TRACE(std::string(integrator_name(run.i)) + " rtol " + std::to_string(run.rtol));
+    ASSERT_TRUE(r.complete) << r.failure;
+    for (std::size_t p = 0; p < ex.pads.size(); ++p) {
+      ASSERT_TRUE(r.pads[p].stop_time && ex.pads[p].stop_time);
+      EXPECT_NEAR(*r.pads[p].stop_time, *ex.pads[p].stop_time, run.time_tol) << "pad " << ex.pads[p].node_id;
+      EXPECT_NEAR(r.pads[p].max_crush, ex.pads[p].max_crush, run.crush_tol * ex.pads[p].max_crush) << "pad " << ex.pads[p].node_id;
     }
-    for (std::size_t n = 0; n < ref.nodes.size(); ++n)
-      EXPECT_NEAR(r.nodes[n].peak_accel_g, ref.nodes[n].peak_accel_g, 1e-3 * std::abs(ref.nodes[n].peak_accel_g))
-          << integrator_name(i) << " node " << ref.nodes[n].node_id;
-    EXPECT_LT(r.energy.balance_error, 1e-6) << integrator_name(i);
+    for (std::size_t n = 0; n < ex.nodes.size(); ++n)
+      EXPECT_NEAR(r.nodes[n].peak_accel_g, ex.nodes[n].peak_accel_g, run.peak_tol * std::abs(ex.nodes[n].peak_accel_g))
+          << "node " << ex.nodes[n].node_id;
   }
 }
 
@@ -233,19 +263,26 @@ TEST(Drop, StiffBeamWithForcesInProportionToWeightDeceleratesUniformly) {
   EXPECT_GT(r2.members[0].max_moment, 0.3 * 11 * 10 * 12 / 2);
 }
 
-TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
-  // M37 with Rayleigh damping (2 % at 20 and 400 Hz) and a dashpot between M1 and its wheel:
-  // the damping work is a substantial part of the energy, and the balance still closes to the
-  // integration tolerance. Without damping the balance closes to 1e-6 as well (M37 tests).
+// M37 with Rayleigh damping (2 % at 20 and 400 Hz) and a dashpot between M1 and its wheel.
+DropResult run_damped_m37(Integrator integrator, double rtol) {
   LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
   Model& m = l.model;
   const double w1 = 2 * M_PI * 20, w2 = 2 * M_PI * 400, zeta = 0.02;
   m.damping.alpha = 2 * zeta * w1 * w2 / (w1 + w2);
   m.damping.beta = 2 * zeta / (w1 + w2);
   m.dampers.push_back({m.node_index(1), m.node_index(13), 2.0});
+  m.analysis.integrator = integrator;
+  m.analysis.rtol = rtol;
+  m.analysis.atol = 1e-2 * rtol;
   StructuralSystem s(m);
   DropProblem p(s);
-  const DropResult r = simulate(p, {});
+  return simulate(p, {});
+}
+
+TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
+  // The damping work is a substantial part of the energy, and the balance still closes to the
+  // integration tolerance. Without damping the balance closes to 1e-6 as well (M37 tests).
+  const DropResult r = run_damped_m37(Integrator::bdf, 1e-8);
   ASSERT_TRUE(r.complete) << r.failure;
   const EnergySummary& e = r.energy;
   EXPECT_GT(e.damping, 1e-3 * e.initial);
@@ -254,6 +291,43 @@ TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
   EXPECT_GT(without_damping, 100 * e.balance_error);
 }
 
+TEST(Exact, DampedM37ClosesItsBalanceToRoundOffAndAgreesWithBdf) {
+  // The dashpot couples the modes (the first-order path of PiecePropagator) and Rayleigh's beta
+  // acts on the pad-free K*. exact's damping work is H's fall on each piece, bdf's the
+  // integral of v' C v as a state: two computations of it, to bdf's accuracy at rtol 1e-10
+  // (1e-6 of the work; measured 2e-9). The balance of exact is its round-off.
+  const DropResult ex = run_damped_m37(Integrator::exact, 1e-8);
+  const DropResult bdf = run_damped_m37(Integrator::bdf, 1e-10);
+  ASSERT_TRUE(ex.complete) << ex.failure;
+  ASSERT_TRUE(bdf.complete) << bdf.failure;
+  EXPECT_LT(ex.energy.balance_error, 1e-12);
+  EXPECT_NEAR(ex.energy.damping, bdf.energy.damping, 1e-6 * bdf.energy.damping);
+  for (std::size_t p = 0; p < ex.pads.size(); ++p) {
+    ASSERT_EQ(ex.pads[p].stop_time.has_value(), bdf.pads[p].stop_time.has_value());
+    if (ex.pads[p].stop_time) {
+      EXPECT_NEAR(*ex.pads[p].stop_time, *bdf.pads[p].stop_time, 1e-8);
+    }
+    EXPECT_NEAR(ex.pads[p].max_crush, bdf.pads[p].max_crush, 1e-7 * bdf.pads[p].max_crush);
+  }
+}
+
+
+// The integrators the piecewise closed forms are run with: bdf at the texts' rtol 1e-10 (events
+// to 1e-8 s), and exact, whose events are roots of the exact solution to a few ulps (1e-12 s:
+// the closed forms' own bisections end within 1e-15 s) and whose balance is its round-off.
+struct ClosedFormRun {
+  const char* integrator;
+  double time_tol, balance_tol;
+};
+const ClosedFormRun kClosedFormRuns[] = {{"bdf", 1e-8, 1e-8}, {"exact", 1e-12, 1e-12}};
+
+// A model text (which says `integrator: bdf`) with another integrator.
+LoadedModel with_integrator(const char* text, const char* integrator, const char* name) {
+  std::string t = text;
+  const std::string from = "integrator: bdf";
+  t.replace(t.find(from), from.size(), std::string("integrator: ") + integrator);
+  return read_model_text(t, name);
+}
 
 // Runs a model and collects its pad events.
 DropResult run_collecting_events(const Model& model, std::vector<PadEvent>& events) {
@@ -291,7 +365,7 @@ struct SingleMassEp {
 };
 
 // The six events of that history, in order, at their times.
-void expect_single_mass_ep_events(const std::vector<PadEvent>& events, const SingleMassEp& x) {
+void expect_single_mass_ep_events(const std::vector<PadEvent>& events, const SingleMassEp& x, double tol = 1e-8) {
   const std::vector<std::pair<PadState, PadState>> expected = {
       {PadState::free, PadState::elastic},      {PadState::elastic, PadState::crushing},
       {PadState::crushing, PadState::unloaded}, {PadState::unloaded, PadState::free},
@@ -301,7 +375,7 @@ void expect_single_mass_ep_events(const std::vector<PadEvent>& events, const Sin
   for (std::size_t i = 0; i < events.size(); ++i) {
     EXPECT_EQ(events[i].from, expected[i].first) << "event " << i;
     EXPECT_EQ(events[i].to, expected[i].second) << "event " << i;
-    EXPECT_NEAR(events[i].t, times[i], 1e-8) << "event " << i << " " << pad_state_name(events[i].to);
+    EXPECT_NEAR(events[i].t, times[i], tol) << "event " << i << " " << pad_state_name(events[i].to);
   }
 }
 
@@ -327,17 +401,20 @@ cushions: [{node: 1, material: foam, area: 4, thickness: 3}]
 drop: {height: 18}
 analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
 )";
-  const LoadedModel l = read_model_text(text, "ep.yaml");
   const SingleMassEp x = SingleMassEp::solve();
-  std::vector<PadEvent> events;
-  const DropResult r = run_collecting_events(l.model, events);
-  ASSERT_TRUE(r.complete) << r.failure;
-  expect_single_mass_ep_events(events, x);
-  ASSERT_TRUE(r.pads[0].stop_time);
-  EXPECT_NEAR(*r.pads[0].stop_time, x.t_s, 1e-8);
-  EXPECT_NEAR(r.pads[0].max_crush, x.d_s, 1e-7 * x.d_s);
-  EXPECT_LT(r.energy.balance_error, 1e-8);
-  EXPECT_NEAR(r.pads[0].max_crush - x.c, 260.0 / 2000.0, 1e-7);  // the permanent set c, from the stop
+  for (const ClosedFormRun& run : kClosedFormRuns) {
+    SCOPED_TRACE(run.integrator);
+    const LoadedModel l = with_integrator(text, run.integrator, "ep.yaml");
+    std::vector<PadEvent> events;
+    const DropResult r = run_collecting_events(l.model, events);
+    ASSERT_TRUE(r.complete) << r.failure;
+    expect_single_mass_ep_events(events, x, run.time_tol);
+    ASSERT_TRUE(r.pads[0].stop_time);
+    EXPECT_NEAR(*r.pads[0].stop_time, x.t_s, run.time_tol);
+    EXPECT_NEAR(r.pads[0].max_crush, x.d_s, 10 * run.time_tol * x.d_s);
+    EXPECT_LT(r.energy.balance_error, run.balance_tol);
+    EXPECT_NEAR(r.pads[0].max_crush - x.c, 260.0 / 2000.0, 10 * run.time_tol);  // the permanent set c, from the stop
+  }
 }
 
 TEST(ElasticPlastic, PadOnMasslessNodeBehindASpring) {
@@ -358,12 +435,15 @@ cushions: [{node: 2, material: foam, area: 4, thickness: 3}]
 drop: {height: 18}
 analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
 )";
-  const LoadedModel l = read_model_text(text, "ep_massless.yaml");
-  std::vector<PadEvent> events;
-  const DropResult r = run_collecting_events(l.model, events);
-  ASSERT_TRUE(r.complete) << r.failure;
-  expect_single_mass_ep_events(events, SingleMassEp::solve());
-  EXPECT_LT(r.energy.balance_error, 1e-8);
+  for (const ClosedFormRun& run : kClosedFormRuns) {
+    SCOPED_TRACE(run.integrator);
+    const LoadedModel l = with_integrator(text, run.integrator, "ep_massless.yaml");
+    std::vector<PadEvent> events;
+    const DropResult r = run_collecting_events(l.model, events);
+    ASSERT_TRUE(r.complete) << r.failure;
+    expect_single_mass_ep_events(events, SingleMassEp::solve(), run.time_tol);
+    EXPECT_LT(r.energy.balance_error, run.balance_tol);
+  }
 }
 
 
@@ -494,17 +574,21 @@ cushions: [{node: 1, material: foam, area: 4, thickness: 3}]
 drop: {height: 18}
 analysis: {t_end: 0.2, output_interval: 1e-3, integrator: bdf, rtol: 1e-10, atol: 1e-12, cushion_law: elastic_plastic}
 )";
-  const LoadedModel l = read_model_text(text, "ep2.yaml");
-  std::vector<PadEvent> events;
-  const DropResult r = run_collecting_events(l.model, events);
-  ASSERT_TRUE(r.complete) << r.failure;
   const PadState state_of[] = {PadState::elastic, PadState::crushing, PadState::unloaded, PadState::free};
-  ASSERT_EQ(events.size(), expected.size());
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    EXPECT_EQ(events[i].to, state_of[expected[i].second]) << "event " << i;
-    EXPECT_NEAR(events[i].t, expected[i].first, 1e-8) << "event " << i;
+  for (const ClosedFormRun& run : kClosedFormRuns) {
+    SCOPED_TRACE(run.integrator);
+    const LoadedModel l = with_integrator(text, run.integrator, "ep2.yaml");
+    std::vector<PadEvent> events;
+    const DropResult r = run_collecting_events(l.model, events);
+    ASSERT_TRUE(r.complete) << r.failure;
+    ASSERT_EQ(events.size(), expected.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      EXPECT_EQ(events[i].to, state_of[expected[i].second]) << "event " << i;
+      // The expected times come from first_rise's scan at 1 us and 100 bisections (to ~1e-16 s).
+      EXPECT_NEAR(events[i].t, expected[i].first, run.time_tol) << "event " << i;
+    }
+    EXPECT_LT(r.energy.balance_error, run.balance_tol);
   }
-  EXPECT_LT(r.energy.balance_error, 1e-8);
 }
 
 

@@ -1,5 +1,5 @@
 // Property-based tests (issue 20): random small models (tests/property/random_model.hpp) run with
-// bdf, adams and erk at the default tolerances, and invariants that hold for every model, checked
+// exact, and with bdf, adams and erk at the default tolerances, and invariants that hold for every model, checked
 // at every history row and event against the contract, not against dropgrid's own numbers:
 //   - a pad only pushes (F >= 0) and never above its envelope F_env(delta), evaluated here from
 //     the model's data independently of CushionPad;
@@ -7,7 +7,8 @@
 //     from the assembled K), which pads on massless nodes make a test of their resolver;
 //   - the energy balance closes; no pad gives out more than it stored (dissipated >= 0);
 //   - no pad changes state twice within 1e-9 s;
-//   - the three integrators agree on stop times, max crush and peak accelerations.
+//   - the three SUNDIALS integrators agree with exact on stop times, max crush and peak
+//     accelerations.
 // Seeds: 1 to 200 by default; DROPGRID_PROPERTY_SEEDS=FIRST:COUNT runs others
 // (scripts/property_campaign.sh runs thousands and prints the seeds that fail). A seed that ever
 // fails becomes a named regression case below, with its reason. The models are far below the
@@ -121,7 +122,8 @@ Outcome run_checked(const Model& m, Integrator integrator) {
   // one of seeds 1-5000; adams is above it on 9 of them (up to 3e-7), and bdf, which damps the
   // high modes numerically (its balance falls about fivefold per decade of rtol), on 11 % (up
   // to 3e-6): 1e-6 for those two.
-  const double energy_bound = integrator == Integrator::erk ? 1e-7 : 1e-6;
+  // exact's balance is its round-off: 1e-12, issue 16's bound.
+  const double energy_bound = integrator == Integrator::exact ? 1e-12 : integrator == Integrator::erk ? 1e-7 : 1e-6;
   if (!(r.energy.balance_error < energy_bound))
     out.problems.push_back("energy balance error " + std::to_string(r.energy.balance_error * 1e9) + "e-9");
   const double scale = std::max(r.energy.initial, std::abs(r.energy.external_work));
@@ -148,36 +150,38 @@ std::vector<std::string> check_seed(std::uint64_t seed) {
     write_model_file(std::string(dir) + "/seed_" + std::to_string(seed) + ".yaml", m, "random model, seed " + std::to_string(seed));
   std::vector<std::string> problems;
   std::vector<Outcome> runs;
-  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk}) {
+  const Integrator methods[] = {Integrator::exact, Integrator::bdf, Integrator::adams, Integrator::erk};
+  for (Integrator i : methods) {
     runs.push_back(run_checked(m, i));
     for (const std::string& p : runs.back().problems) problems.push_back(std::string(integrator_name(i)) + ": " + p);
   }
   if (!problems.empty()) return problems;
-  // Agreement. Each integrator keeps its local error below rtol 1e-8 (relative) per step; over a
-  // run of some thousand steps and the restarts at events the results agree to about 1e-6
-  // relative; a stop time is a root of the velocity, whose slope is the deceleration (~10 g), so
-  // a velocity error of 1e-6 v0 moves it by 1e-6 v0 / (10 g) ~ 1e-7 t_stop. Peaks are sampled
-  // (parabola through three samples a step), good to O((omega h)^3): 1e-2 relative is allowed.
+  // Agreement with exact, the oracle (issue 16). Each integrator keeps its local error below
+  // rtol 1e-8 (relative) per step; over a run of some thousand steps and the restarts at events
+  // the results agree to about 1e-6 relative; a stop time is a root of the velocity, whose slope
+  // is the deceleration (~10 g), so a velocity error of 1e-6 v0 moves it by 1e-6 v0 / (10 g) ~
+  // 1e-7 t_stop. Peaks are sampled (parabola through three samples a step), good to
+  // O((omega h)^3): 1e-2 relative is allowed.
   const DropResult& ref = runs[0].result;
   for (std::size_t k = 1; k < runs.size(); ++k) {
     const DropResult& r = runs[k].result;
-    const std::string who = k == 1 ? "adams" : "erk";
+    const std::string who = std::string(integrator_name(methods[k])) + " vs exact";
     for (std::size_t i = 0; i < ref.pads.size(); ++i) {
       const PadSummary &a = ref.pads[i], &b = r.pads[i];
       if (a.stop_time.has_value() != b.stop_time.has_value()) {
-        problems.push_back(who + " vs bdf: pad on node " + std::to_string(a.node_id) + " stops in one run only");
+        problems.push_back(who + ": pad on node " + std::to_string(a.node_id) + " stops in one run only");
         continue;
       }
       if (a.stop_time && std::abs(*a.stop_time - *b.stop_time) > 1e-5 * *a.stop_time + 1e-9)
-        problems.push_back(who + " vs bdf: stop of pad on node " + std::to_string(a.node_id) + " " + std::to_string(*b.stop_time) +
+        problems.push_back(who + ": stop of pad on node " + std::to_string(a.node_id) + " " + std::to_string(*b.stop_time) +
                            " against " + std::to_string(*a.stop_time));
       if (std::abs(a.max_crush - b.max_crush) > 1e-5 * a.max_crush + 1e-9)
-        problems.push_back(who + " vs bdf: max crush of pad on node " + std::to_string(a.node_id) + " " + std::to_string(b.max_crush) +
+        problems.push_back(who + ": max crush of pad on node " + std::to_string(a.node_id) + " " + std::to_string(b.max_crush) +
                            " against " + std::to_string(a.max_crush));
     }
     for (std::size_t i = 0; i < ref.nodes.size(); ++i)
       if (std::abs(ref.nodes[i].peak_accel_g - r.nodes[i].peak_accel_g) > 1e-2 * std::abs(ref.nodes[i].peak_accel_g) + 1e-3)
-        problems.push_back(who + " vs bdf: peak g of node " + std::to_string(ref.nodes[i].node_id) + " " +
+        problems.push_back(who + ": peak g of node " + std::to_string(ref.nodes[i].node_id) + " " +
                            std::to_string(r.nodes[i].peak_accel_g) + " against " + std::to_string(ref.nodes[i].peak_accel_g));
   }
   return problems;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/linalg/conjugate_gradient.hpp"
@@ -80,18 +81,40 @@ DropProblem::DropProblem(StructuralSystem& system)
   };
   gershgorin_k_ = gershgorin(cs_->blocks().k11);
 
-  // Whether a uniform vertical translation strains nothing (no spring to the ground): K t = 0.
+  // The rigid-body motions that strain nothing (strain_energy): a vertical translation, and the
+  // rotations w = y, rx = +-1 and w = x, ry = +-1 (the sign the elements' convention makes
+  // strain-free), each where K r = 0 to round-off (not with a spring to the ground).
   const int na = dofs.n_active();
-  is_w_.resize(static_cast<std::size_t>(na));
-  Vector t(na);
-  for (int i = 0; i < na; ++i) {
-    is_w_[static_cast<std::size_t>(i)] = dofs.dof(i).dof == Dof::w;
-    t(i) = is_w_[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
-  }
   const SparseMatrix& kl = system.stiffness_lower();
-  const Vector kt = kl.selfadjointView<Eigen::Lower>() * t;
   const double kmax = kl.size() > 0 ? kl.diagonal().cwiseAbs().maxCoeff() : 0.0;
-  translation_free_ = kt.cwiseAbs().maxCoeff() <= 1e-12 * kmax;
+  std::vector<Vector> rigid;
+  auto candidate = [&](int kind, double sign) {
+    Vector r = Vector::Zero(na);
+    for (int i = 0; i < na; ++i) {
+      const auto d = dofs.dof(i);
+      const Node& node = model.nodes[static_cast<std::size_t>(d.node)];
+      if (d.dof == Dof::w) r(i) = kind == 0 ? 1.0 : kind == 1 ? node.y : node.x;
+      if ((kind == 1 && d.dof == Dof::rx) || (kind == 2 && d.dof == Dof::ry)) r(i) = sign;
+    }
+    return r;
+  };
+  for (int kind = 0; kind < 3; ++kind) {
+    Vector best;
+    double best_norm = std::numeric_limits<double>::infinity();
+    for (double sign : {1.0, -1.0}) {
+      const Vector r = candidate(kind, sign);
+      if (r.cwiseAbs().maxCoeff() == 0) continue;
+      const double k_r = (kl.selfadjointView<Eigen::Lower>() * r).cwiseAbs().maxCoeff() / r.cwiseAbs().maxCoeff();
+      if (k_r < best_norm) {
+        best_norm = k_r;
+        best = r;
+      }
+    }
+    if (best.size() > 0 && best_norm <= 1e-12 * kmax) rigid.push_back(best);
+  }
+  rigid_.resize(na, static_cast<Eigen::Index>(rigid.size()));
+  for (std::size_t c = 0; c < rigid.size(); ++c) rigid_.col(static_cast<Eigen::Index>(c)) = rigid[c];
+  if (!rigid.empty()) rigid_qr_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(rigid_);
   if (has_dashpots_) gershgorin_c_ = gershgorin(c_d_);
 }
 
@@ -372,6 +395,15 @@ Eigen::MatrixXd DropProblem::piece_stiffness() {
   return k;
 }
 
+double DropProblem::stiffness_scale() {
+  const SparseMatrix& k11 = cs_->blocks().k11;
+  double s = 0;
+  for (int i = 0; i < n1_; ++i) s = std::max(s, k11.coeff(i, i) / m_(i));
+  for (std::size_t p = 0; p < pads_.size(); ++p)
+    if (pad_eq_[p] < n1_) s = std::max(s, std::abs(pads_[p].tangent()) / m_(pad_eq_[p]));
+  return s;
+}
+
 Vector DropProblem::piece_force() {
   // f* = f1 - K12 K22'⁻¹ f2 with the pads' constants (total_force at q = 0), the solve refined
   // once as in dense_condensed.
@@ -407,24 +439,16 @@ double DropProblem::pad_work(int p, const Vector& u) const {
 double DropProblem::strain_energy(const Vector& u) const {
   const SparseMatrix& k = system_->stiffness_lower();
   // uᵀ K u from the lower triangle: 2 * sum of off-diagonal products + diagonal ones, of the
-  // displacements less their mean vertical translation where that strains nothing: a drop moves
-  // the structure far more than it deforms it, and ½ uᵀ K u of the whole motion is the small
-  // difference of large terms (on M37, 1e-12 of the initial energy in round-off).
-  double shift = 0;
-  if (translation_free_) {
-    int count = 0;
-    for (int i = 0; i < u.size(); ++i)
-      if (is_w_[static_cast<std::size_t>(i)]) {
-        shift += u(i);
-        ++count;
-      }
-    shift /= std::max(count, 1);
-  }
-  auto d = [&](int i) { return is_w_[static_cast<std::size_t>(i)] ? u(i) - shift : u(i); };
+  // displacements less their least-squares rigid-body motion (which strains nothing): a drop
+  // moves the structure far more than it deforms it, and ½ uᵀ K u of the whole motion is the
+  // small difference of large terms (on M37, 1e-12 of the initial energy in round-off; on a
+  // random plate in free flight, spinning, 3e-12).
+  Vector d = u;
+  if (rigid_.cols() > 0) d -= rigid_ * rigid_qr_.solve(u);
   double s = 0;
   for (int j = 0; j < k.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(k, j); it; ++it)
-      s += (it.row() == j ? 1.0 : 2.0) * it.value() * d(static_cast<int>(it.row())) * d(j);
+      s += (it.row() == j ? 1.0 : 2.0) * it.value() * d(it.row()) * d(j);
   return 0.5 * s;
 }
 

@@ -132,6 +132,7 @@ class DropProblem final : public PiecewiseLinearSystem {
   Eigen::MatrixXd damping_matrix() override;
   std::vector<double> stiffness_key() override;
   Eigen::MatrixXd piece_stiffness() override;
+  double stiffness_scale() override;
   Vector piece_force() override;
   int damping_energy_index() const override { return damping_index(); }
 
@@ -233,8 +234,8 @@ class DropProblem final : public PiecewiseLinearSystem {
   bool need_v2_;
   double initial_kinetic_ = 0;
   double start_ramp_work_ = 0;
-  std::vector<char> is_w_;          // by active DOF: whether it is a w
-  bool translation_free_ = false;    // a uniform w translation strains nothing (strain_energy)
+  Eigen::MatrixXd rigid_;            // rigid-body motions that strain nothing (strain_energy), by column
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> rigid_qr_;
   std::vector<double> jump_work_;  // by pad: its work in the last jump of the massless DOFs  // f2 . q2(0+) / 2: the loads on massless DOFs ramp up in the start's jump
 
   // Scratch (this object is not thread-safe).

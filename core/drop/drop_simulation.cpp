@@ -57,6 +57,8 @@ IntegratorOptions integrator_options(const Analysis& an) {
   io.atol = an.atol;
   if (an.integrator == Integrator::rk4) io.h = an.h;  // the contract's h is rk4's step only
   io.t_stop = an.t_end;
+  // exact: a piece without oscillation (free flight) still looks at its roots once per row.
+  if (an.integrator == Integrator::exact) io.max_step = an.output_interval;
   io.max_steps = an.max_steps;
   io.iterative_newton = an.newton_solver == NewtonSolver::automatic;
   return io;
@@ -72,17 +74,17 @@ class DropRun {
   DropResult run() {
     const auto wall_start = std::chrono::steady_clock::now();
     start();
-    const std::unique_ptr<Stepper> stepper = make_stepper();
-    Stepper& integ = *stepper;
-    EventWindow window(problem_, integ, an_.event_window, an_.t_end);
+    std::unique_ptr<Stepper> stepper;
     try {
-      while (t_ < an_.t_end - eps_t_) advance(integ, window);
+      stepper = make_stepper();
+      EventWindow window(problem_, *stepper, an_.event_window, an_.t_end);
+      while (t_ < an_.t_end - eps_t_) advance(*stepper, window);
     } catch (const SolverError& e) {
       result_.complete = false;
       result_.failure = "at t = " + std::to_string(t_) + " s: " + e.what();
     }
     result_.t_reached = t_;
-    result_.stats = integ.stats();
+    if (stepper) result_.stats = stepper->stats();
     result_.stats.linear_iterations = problem_.cg_iterations();
     finish();
     result_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -264,13 +266,17 @@ class DropRun {
   void sample_step(Stepper& integ, double t_prev) {
     integ.dense(t_, 1, ydot_);
     if (t_ - t_prev > 1e-6 * an_.output_interval) {
-      const double tm = 0.5 * (t_prev + t_);
-      integ.dense(tm, 0, ys_);
-      integ.dense(tm, 1, yds_);
       double probe[4];
-      const bool exact = integ.exact_motion(t_, 0, probe);
-      track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data(), !exact);
-      if (exact) track_.exact_peaks_in_step(t_prev, t_, [&](double t, int eq, double* out) { integ.exact_motion(t, eq, out); });
+      if (integ.exact_motion(t_, 0, probe)) {
+        track_.exact_peaks_in_step(
+            t_prev, t_, [&](double t, int eq, double* out) { integ.exact_motion(t, eq, out); },
+            [&](double t, Vector& y) { integ.dense(t, 0, y); });
+      } else {
+        const double tm = 0.5 * (t_prev + t_);
+        integ.dense(tm, 0, ys_);
+        integ.dense(tm, 1, yds_);
+        track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data());
+      }
     }
     track_.sample(y_.data(), ydot_.data(), nullptr);
   }

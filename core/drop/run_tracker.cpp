@@ -90,9 +90,9 @@ void RunTracker::sample_members(const Kinematics& k) {
 }
 
 void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
-                               const double* yd1, bool massed) {
+                               const double* yd1) {
   const int n1 = p_.n1();
-  for (std::size_t i = 0; i < nodes_.size() && massed; ++i) {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
     if (eq < 0 || eq >= n1) continue;
     const double w = vertex(y0[eq], ym[eq], y1[eq]);
@@ -109,7 +109,6 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
       massless_pads = true;
       continue;
     }
-    if (!massed) continue;
     const CushionPad& pad = p_.pads()[i];
     pads_[i].max_crush = std::max({pads_[i].max_crush, pad.crush(ym[eq]), pad.crush(vertex(y0[eq], ym[eq], y1[eq]))});
   }
@@ -125,7 +124,8 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
   }
 }
 
-void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion) {
+void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion,
+                                     const std::function<void(double, Vector&)>& state) {
   const int n1 = p_.n1();
   const double tm = 0.5 * (t0 + t1);
   const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
@@ -182,6 +182,51 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<v
     const bool output = std::any_of(model_.output_nodes.begin(), model_.output_nodes.end(),
                                     [&](int n) { return dofs_.index(n, Dof::w) == eq; });
     if (eq < n1 && !output) extrema(eq, nullptr);
+  }
+  // Pads on massless nodes: their crush at the step's start, middle and end, then where those
+  // show a top inside, its largest value (golden section to 1e-9 of the step).
+  Vector y0, ym, y1, yt;
+  bool solved = false;
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    const int e2 = p_.pad_equation(static_cast<int>(i)) - n1;
+    if (e2 < 0) continue;
+    if (!solved) {
+      state(t0, y0);
+      state(tm, ym);
+      state(t1, y1);
+      const double* states[3] = {y0.data(), ym.data(), y1.data()};
+      p_.massless_displacements(states, 3, q2_steps_);
+      solved = true;
+    }
+    const CushionPad& pad = p_.pads()[i];
+    const double c0 = pad.crush(q2_steps_(e2, 0)), cm = pad.crush(q2_steps_(e2, 1)), c1 = pad.crush(q2_steps_(e2, 2));
+    pads_[i].max_crush = std::max({pads_[i].max_crush, c0, cm, c1});
+    if (!(cm > c0 && cm > c1)) continue;
+    Eigen::MatrixXd q2;
+    auto crush_at = [&](double t) {
+      state(t, yt);
+      const double* s[1] = {yt.data()};
+      p_.massless_displacements(s, 1, q2);
+      return pad.crush(q2(e2, 0));
+    };
+    const double r = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = t0, hi = t1, x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = crush_at(x1), f2 = crush_at(x2);
+    while (hi - lo > 1e-9 * (t1 - t0)) {
+      if (f1 > f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - r * (hi - lo);
+        f1 = crush_at(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + r * (hi - lo);
+        f2 = crush_at(x2);
+      }
+    }
+    pads_[i].max_crush = std::max({pads_[i].max_crush, f1, f2});
   }
 }
 

@@ -25,7 +25,7 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   std::vector<double> key = system_.stiffness_key();
   auto it = cache_.find(key);
   if (it == cache_.end()) {
-    it = cache_.emplace(std::move(key), std::make_unique<PiecePropagator>(m_, c_, system_.piece_stiffness())).first;
+    it = cache_.emplace(std::move(key), std::make_unique<PiecePropagator>(m_, c_, system_.piece_stiffness(), system_.stiffness_scale())).first;
     ++stats_.propagators;
   }
   piece_ = it->second.get();
@@ -35,7 +35,18 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   t_ = t;
   const double w = piece_->highest_frequency();
   h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : std::numeric_limits<double>::infinity();
+  if (options_.max_step > 0) h_ = std::min(h_, options_.max_step);
   system_.roots(t, y.data(), g_.data());
+  // A root function that is zero at the restart (a contact point just left) is judged by its
+  // value a little later, as CVODE does: where it goes negative it can rise through zero again.
+  if (std::find(g_.begin(), g_.end(), 0.0) != g_.end()) {
+    const double dt = std::max(1e3 * std::numeric_limits<double>::epsilon() * std::abs(t), 1e-9 * std::min(h_, 1.0));
+    std::vector<double> later(g_.size());
+    state_at(t + dt, scratch_);
+    system_.roots(t + dt, scratch_.data(), later.data());
+    for (std::size_t k = 0; k < g_.size(); ++k)
+      if (g_[k] == 0) g_[k] = later[k];
+  }
 }
 
 void ExactIntegrator::state_at(double t, Vector& y) const {
@@ -63,6 +74,62 @@ double ExactIntegrator::largest_root(double t, const std::vector<std::size_t>& w
   return m;
 }
 
+double ExactIntegrator::graze(double t0, double t1, const std::vector<double>& g1, std::vector<std::size_t>& grazed) {
+  std::vector<std::size_t> below;  // below zero at both ends
+  for (std::size_t k = 0; k < g1.size(); ++k)
+    if (g_[k] < 0 && g1[k] < 0) below.push_back(k);
+  if (below.empty()) return t1;
+  const double tm = 0.5 * (t0 + t1);
+  std::vector<double> gm(g1.size()), gt(g1.size());
+  state_at(tm, scratch_);
+  system_.roots(tm, scratch_.data(), gm.data());
+  double t_hi = t1;
+  for (std::size_t k : below) {
+    if (gm[k] >= 0) {
+      grazed.push_back(k);
+      t_hi = std::min(t_hi, tm);
+      continue;
+    }
+    // The parabola through the three values, on s in [-1, 1]: its top, where it is inside the
+    // step and within a tenth of the values' size of zero (the parabola's error over an eighth
+    // of a period is ~1/50 of the motion), is looked at more closely.
+    const double b = 0.5 * (g1[k] - g_[k]), a = 0.5 * (g1[k] + g_[k]) - gm[k];
+    if (!(a < 0)) continue;
+    const double s = -b / (2 * a), top = gm[k] - b * b / (4 * a);
+    const double size = std::max({std::abs(g_[k]), std::abs(gm[k]), std::abs(g1[k])});
+    if (!(std::abs(s) < 1) || top < -0.1 * size) continue;
+    // Golden-section search for the largest value on the step.
+    const double r = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = t0, hi = t1, x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+    auto value = [&](double x) {
+      state_at(x, scratch_);
+      system_.roots(x, scratch_.data(), gt.data());
+      return gt[k];
+    };
+    double f1 = value(x1), f2 = value(x2);
+    for (int iter = 0; iter < 60 && hi - lo > 1e-3 * (t1 - t0) && f1 < 0 && f2 < 0; ++iter) {
+      if (f1 > f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - r * (hi - lo);
+        f1 = value(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + r * (hi - lo);
+        f2 = value(x2);
+      }
+    }
+    if (f1 >= 0 || f2 >= 0) {
+      grazed.push_back(k);
+      t_hi = std::min(t_hi, f1 >= 0 ? x1 : x2);
+    }
+  }
+  return t_hi;
+}
+
 StepResult ExactIntegrator::step(double& t, Vector& y) {
   if (options_.max_steps > 0 && stats_.steps >= options_.max_steps)
     throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(options_.max_steps) + " steps");
@@ -76,6 +143,14 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
   std::vector<std::size_t> crossed;
   for (std::size_t k = 0; k < g.size(); ++k)
     if (g_[k] < 0 && g[k] >= 0) crossed.push_back(k);
+  if (crossed.empty()) {
+    const double t_hi = graze(t0, t1, g, crossed);
+    if (!crossed.empty()) {  // the step ends at the graze's top: its first crossing lies before
+      t1 = t_hi;
+      state_at(t1, y);
+      system_.roots(t1, y.data(), g.data());
+    }
+  }
   if (crossed.empty()) {
     t_ = t = t1;
     g_ = g;

@@ -53,6 +53,11 @@ class ExactIntegrator final : public Stepper {
  private:
   // The state y at time t of the current piece.
   void state_at(double t, Vector& y) const;
+  // Root functions below zero at both ends of the step [t0, t1] (g1 at its end) that rise to
+  // zero inside it and fall back (a graze): looked at in the middle, and where the parabola
+  // through the three values comes near zero, searched for their largest value. Appends them
+  // to `grazed`; returns the earliest time where one of them is at or above zero (t1: none).
+  double graze(double t0, double t1, const std::vector<double>& g1, std::vector<std::size_t>& grazed);
   // The largest of root functions `which` at t (g: scratch).
   double largest_root(double t, const std::vector<std::size_t>& which, Vector& y, std::vector<double>& g);
 

@@ -1,6 +1,7 @@
 #include "core/ode/piece_propagator.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -16,7 +17,8 @@ constexpr double kUncoupled = 1e-11;
 constexpr double kMaxCondition = 1e10;
 }  // namespace
 
-PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, const Eigen::MatrixXd& k) : m_(m) {
+PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, const Eigen::MatrixXd& k, double k_scale)
+    : m_(m) {
   const int n = static_cast<int>(m.size());
   if (c.rows() != n || c.cols() != n || k.rows() != n || k.cols() != n)
     throw UsageError("PiecePropagator: M, C and K differ in size");
@@ -27,7 +29,7 @@ PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, cons
   if (eig.info() != Eigen::Success) throw SolverError("exact: the eigen-decomposition of a piece did not converge");
   phi_ = d.asDiagonal() * eig.eigenvectors();
   Vector kj = eig.eigenvalues();
-  const double kmax = kj.cwiseAbs().maxCoeff();
+  const double kmax = std::max(kj.cwiseAbs().maxCoeff(), k_scale);
   for (int j = 0; j < n; ++j)
     if (std::abs(kj(j)) <= kRigid * kmax) kj(j) = 0;
   omega_max_ = std::sqrt(std::max(0.0, kj.maxCoeff()));
@@ -47,23 +49,49 @@ PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, cons
   for (int j = 0; j < n; ++j) modes_.emplace_back(kj(j), cmax > 0 ? cm(j, j) : 0.0);
   if (classical) return;
 
-  for (int j = 0; j < n; ++j)
-    if (kj(j) != 0) coupled_.push_back(j);
-  for (int j = 0; j < n; ++j) {
-    if (kj(j) != 0) continue;
-    for (int i = 0; i < n; ++i)
-      if (coupling(i, j))
-        throw SolverError("exact: the damping couples a rigid-body mode of a piece to its other modes (a dashpot between "
-                          "nodes that no stiffness joins?); use bdf or erk");
+  // Coupled. Rigid-body modes the damping does not touch (C phi = 0) move freely; the rest of
+  // the rigid subspace is rotated so that they are separate modes: Phi_R Q, Q the eigenvectors
+  // the right singular vectors of G = (Phi' C Phi)(:, R), its zero singular values the untouched
+  // directions.
+  std::vector<int> rigid, flexible;
+  for (int j = 0; j < n; ++j) (kj(j) == 0 ? rigid : flexible).push_back(j);
+  std::vector<int> held;  // rigid modes the damping holds
+  if (!rigid.empty()) {
+    const int nr = static_cast<int>(rigid.size());
+    Eigen::MatrixXd g(n, nr), pr(n, nr);
+    for (int a = 0; a < nr; ++a) {
+      g.col(a) = cm_.col(rigid[static_cast<std::size_t>(a)]);
+      pr.col(a) = phi_.col(rigid[static_cast<std::size_t>(a)]);
+    }
+    // The right singular vectors of G (not the eigenvectors of G'G, which would square the
+    // round-off of its zero directions up to 1e-13 of its norm).
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(g, Eigen::ComputeFullV);
+    const Eigen::MatrixXd rotated = pr * svd.matrixV();
+    const double untouched = kUncoupled * cmax;  // |C phi| of round-off
+    for (int a = 0; a < nr; ++a) {
+      const int j = rigid[static_cast<std::size_t>(a)];
+      phi_.col(j) = rotated.col(a);
+      if (a < svd.singularValues().size() && svd.singularValues()(a) > untouched) held.push_back(j);
+    }
+    cm_ = phi_.transpose() * c * phi_;
+    for (int j : rigid) modes_[static_cast<std::size_t>(j)] = DampedMode(0, 0);
   }
-  const int nf = static_cast<int>(coupled_.size());
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * nf, 2 * nf);
+  // The block: w = [eta_F, eta_F', u_H] (u = eta_H' for the held rigid modes, whose
+  // displacements are the integrals of u), w' = B w + r, nonsingular (eta_F by k_F, u_H by
+  // the damping that holds them).
+  flexible_ = flexible;
+  held_ = held;
+  const int nf = static_cast<int>(flexible.size()), nh = static_cast<int>(held.size()), nw = 2 * nf + nh;
+  std::vector<int> vel(flexible);  // the modes whose velocities are states: F then H
+  vel.insert(vel.end(), held.begin(), held.end());
+  b_ = Eigen::MatrixXd::Zero(nw, nw);
   for (int a = 0; a < nf; ++a) {
-    b(a, nf + a) = 1;
-    b(nf + a, a) = -kj(coupled_[static_cast<std::size_t>(a)]);
-    for (int e = 0; e < nf; ++e) b(nf + a, nf + e) = -cm(coupled_[static_cast<std::size_t>(a)], coupled_[static_cast<std::size_t>(e)]);
+    b_(a, nf + a) = 1;
+    b_(nf + a, a) = -kj(flexible[static_cast<std::size_t>(a)]);
   }
-  Eigen::EigenSolver<Eigen::MatrixXd> es(b);
+  for (int a = 0; a < nf + nh; ++a)
+    for (int e = 0; e < nf + nh; ++e) b_(nf + a, nf + e) = -cm_(vel[static_cast<std::size_t>(a)], vel[static_cast<std::size_t>(e)]);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(b_);
   if (es.info() != Eigen::Success) throw SolverError("exact: the eigen-decomposition of a damped piece did not converge");
   v_ = es.eigenvectors();
   lambda_ = es.eigenvalues();
@@ -73,6 +101,9 @@ PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, cons
   if (!(cond < kMaxCondition))
     throw SolverError("exact: a damped piece is too close to critical damping in coupled modes to be decomposed (condition " +
                       std::to_string(cond) + "); use bdf or erk");
+  coupled_ = vel;
+  in_block_.assign(static_cast<std::size_t>(n), 0);
+  for (int j : vel) in_block_[static_cast<std::size_t>(j)] = 1;
   omega_max_ = std::max(omega_max_, lambda_.cwiseAbs().maxCoeff());
 }
 
@@ -92,38 +123,58 @@ PiecePropagator::Trajectory::Trajectory(const PiecePropagator& piece, const doub
   eta0_ = piece.phi_.transpose() * piece.m_.cwiseProduct(q);
   deta0_ = piece.phi_.transpose() * piece.m_.cwiseProduct(v);
   p_ = piece.phi_.transpose() * f;
-  const int nf = static_cast<int>(piece.coupled_.size());
-  if (nf > 0) {
-    Eigen::VectorXcd z(2 * nf);
-    for (int a = 0; a < nf; ++a) {
+  if (!piece.coupled_.empty()) {
+    const int nf = static_cast<int>(piece.flexible_.size()), nv = static_cast<int>(piece.coupled_.size());
+    Eigen::VectorXd w0(nf + nv), r = Eigen::VectorXd::Zero(nf + nv);
+    for (int a = 0; a < nf; ++a) w0(a) = eta0_(piece.flexible_[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < nv; ++a) {
       const int j = piece.coupled_[static_cast<std::size_t>(a)];
-      z(a) = eta0_(j) - p_(j) / piece.modes_[static_cast<std::size_t>(j)].stiffness();
-      z(nf + a) = deta0_(j);
+      w0(nf + a) = deta0_(j);
+      r(nf + a) = p_(j);
     }
-    a_ = piece.v_inv_ * z;
+    w0_ = w0;
+    a_ = piece.v_inv_ * (piece.b_ * w0 + r).cast<std::complex<double>>();
   }
   h0_ = piece.energy(eta0_, deta0_, p_);
   eta_.resize(n);
   deta_.resize(n);
 }
 
+namespace {
+// phi_1(x) = (e^x - 1) / x and phi_2(x) = (e^x - 1 - x) / x² for complex x, by their series
+// sum x^k / (k + j)! where |x| <= 1 (to round-off in 20 terms), where the closed forms cancel.
+std::complex<double> phi(int j, std::complex<double> x) {
+  if (std::abs(x) > 1) return j == 1 ? (std::exp(x) - 1.0) / x : (std::exp(x) - 1.0 - x) / (x * x);
+  std::complex<double> term = j == 1 ? 1.0 : 0.5, sum = term;
+  for (int k = 1; k < 20; ++k) {
+    term *= x / static_cast<double>(k + j);
+    sum += term;
+  }
+  return sum;
+}
+}  // namespace
+
 void PiecePropagator::Trajectory::modal_at(double tau, Vector& eta, Vector& deta) const {
   const PiecePropagator& pc = *piece_;
   const int n = pc.size();
-  const int nf = static_cast<int>(pc.coupled_.size());
-  if (nf == 0) {
-    for (int j = 0; j < n; ++j) pc.modes_[static_cast<std::size_t>(j)].response(tau, eta0_(j), deta0_(j), p_(j), eta(j), deta(j));
-    return;
-  }
-  for (int j = 0; j < n; ++j)  // the rigid-body modes
-    if (pc.modes_[static_cast<std::size_t>(j)].stiffness() == 0)
+  for (int j = 0; j < n; ++j)
+    if (pc.coupled_.empty() || !pc.in_block_[static_cast<std::size_t>(j)])
       pc.modes_[static_cast<std::size_t>(j)].response(tau, eta0_(j), deta0_(j), p_(j), eta(j), deta(j));
-  const Eigen::VectorXcd e = (pc.lambda_ * tau).array().exp() * a_.array();
-  const Eigen::VectorXd z = (pc.v_ * e).real();
-  for (int a = 0; a < nf; ++a) {
-    const int j = pc.coupled_[static_cast<std::size_t>(a)];
-    eta(j) = p_(j) / pc.modes_[static_cast<std::size_t>(j)].stiffness() + z(a);
-    deta(j) = z(nf + a);
+  if (pc.coupled_.empty()) return;
+  const int nf = static_cast<int>(pc.flexible_.size()), nv = static_cast<int>(pc.coupled_.size());
+  Eigen::VectorXcd e(a_.size());
+  for (Eigen::Index k = 0; k < a_.size(); ++k) e(k) = tau * phi(1, pc.lambda_(k) * tau) * a_(k);
+  const Eigen::VectorXd w = w0_ + (pc.v_ * e).real();
+  for (int a = 0; a < nf; ++a) eta(pc.flexible_[static_cast<std::size_t>(a)]) = w(a);
+  for (int a = 0; a < nv; ++a) deta(pc.coupled_[static_cast<std::size_t>(a)]) = w(nf + a);
+  if (pc.held_.empty()) return;
+  Eigen::VectorXcd ie(a_.size());
+  for (Eigen::Index k = 0; k < a_.size(); ++k) ie(k) = tau * tau * phi(2, pc.lambda_(k) * tau) * a_(k);
+  const int nh = static_cast<int>(pc.held_.size());
+  for (int a = 0; a < nh; ++a) {
+    const int j = pc.held_[static_cast<std::size_t>(a)];
+    const Eigen::Index row = 2 * nf + a;
+    eta(j) = eta0_(j) + w0_(row) * tau + (pc.v_.row(row) * ie).real()(0);
   }
 }
 

@@ -10,10 +10,14 @@
 //   z' = B z + r,  z = [eta; eta'],  B = [0 I; -diag(k) -Phi' C Phi],  r = [0; Phi' f],
 //
 // by its complex eigen-decomposition B = V diag(lambda) V^-1 (the exponential of the
-// first-order matrix): z(t) = z_s + Re(V e^(lambda t) V^-1 (z0 - z_s)), z_s = [k^-1 Phi' f; 0].
-// Rigid-body modes (k_j within kRigid of the largest k, so zero to the eigensolver's round-off)
-// are solved as DampedModes in both cases; the damping must not couple them to the others
-// (it cannot for Rayleigh damping, or for dashpots between nodes that move together in them).
+// first-order matrix): z(t) = z0 + Re(V t phi1(lambda t) V^-1 (B z0 + r)), phi1(x) =
+// (e^x - 1)/x, which needs no steady state B^-1 r (none exists for a singular B, and a nearly
+// singular one would leave the motion as the small difference of two large terms). Rigid-body
+// modes (k_j within kRigid of the stiffness scale, so zero to the eigensolver's round-off) that
+// the damping does not touch move freely (DampedMode with k = c = 0); those it holds (a dashpot
+// across a mechanism, or to the ground) join the block by their velocities u only, and their
+// displacements are the integrals: eta_H(t) = eta_H(0) + t u(0) + Re(V_H t² phi2(lambda t) V^-1
+// (B z0 + r)), phi2(x) = (e^x - 1 - x)/x².
 //
 // The damping's work is exact too: with H = sum_j 1/2 eta_j'² + 1/2 k_j eta_j² - p_j eta_j,
 // H' = -eta' (Phi' C Phi) eta' = -v' C v along the solution, so the work over an interval is
@@ -31,12 +35,13 @@ namespace dropgrid {
 
 class PiecePropagator {
  public:
-  /// k_j within this fraction of the largest |k| are rigid-body modes (k = 0).
+  /// k_j within this fraction of the stiffness scale are rigid-body modes (k = 0).
   static constexpr double kRigid = 1e-10;
 
-  /// Decomposes the piece (O(n³)). Throws SolverError where the damping couples a rigid-body
-  /// mode to the others or the first-order matrix is too close to defective to be decomposed.
-  PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, const Eigen::MatrixXd& k);
+  /// Decomposes the piece (O(n³)). k_scale bounds K's eigenvalues relative to M (0: K's own
+  /// largest; PiecewiseLinearSystem::stiffness_scale). Throws SolverError where the
+  /// first-order matrix of coupled modes is too close to defective to be decomposed.
+  PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, const Eigen::MatrixXd& k, double k_scale = 0);
 
   int size() const { return static_cast<int>(m_.size()); }
   /// Whether the modes are uncoupled (every mode a DampedMode).
@@ -62,7 +67,8 @@ class PiecePropagator {
     void modal_at(double tau, Vector& eta, Vector& deta) const;
     const PiecePropagator* piece_ = nullptr;
     Vector eta0_, deta0_, p_;
-    Eigen::VectorXcd a_;  // coupled modes: V^-1 (z0 - z_s)
+    Eigen::VectorXd w0_;  // the block's state at the start
+    Eigen::VectorXcd a_;  // V^-1 (B w0 + r)
     double h0_ = 0;       // H at the start
     mutable Vector eta_, deta_, d2_, d3_;
   };
@@ -75,8 +81,11 @@ class PiecePropagator {
   Eigen::MatrixXd cm_;              // Phi' C Phi
   Eigen::MatrixXd phi_;             // modes, M-orthonormal (columns)
   std::vector<DampedMode> modes_;   // per mode (the coupled ones with their k only)
-  std::vector<int> coupled_;        // modes solved by the first-order block (empty: classical)
-  Eigen::MatrixXcd v_, v_inv_;      // its eigenvectors (2 x coupled) and their inverse
+  std::vector<int> coupled_;        // modes whose velocities are in the first-order block (empty: classical)
+  std::vector<int> flexible_, held_;  // of those, the flexible modes, then the rigid ones the damping holds
+  std::vector<char> in_block_;      // by mode: whether the block solves it
+  Eigen::MatrixXd b_;               // the block's matrix, w = [eta_F, eta_F', eta_H']
+  Eigen::MatrixXcd v_, v_inv_;      // its eigenvectors and their inverse
   Eigen::VectorXcd lambda_;
   double omega_max_ = 0;
 };

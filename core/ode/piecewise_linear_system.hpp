@@ -30,6 +30,10 @@ class PiecewiseLinearSystem : public OdeSystem {
   virtual std::vector<double> stiffness_key() = 0;
   /// The current piece's K, dense.
   virtual Eigen::MatrixXd piece_stiffness() = 0;
+  /// An upper bound of K's eigenvalues relative to M (max_i K_ii / m_i before any condensation):
+  /// the scale against which a mode is rigid. A condensed K of a free structure has entries of
+  /// the order of its round-off where it should be zero, so K itself cannot tell.
+  virtual double stiffness_scale() = 0;
   /// The current piece's f.
   virtual Vector piece_force() = 0;
   /// The index in y of the state that integrates the damping's power v' C v (-1: none).
