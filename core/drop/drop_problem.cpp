@@ -356,6 +356,18 @@ void DropProblem::massless_displacements(const double* const* y, int count, Eige
   massless_factor().solve(out.data(), out.data(), count);
 }
 
+void DropProblem::massless_row(int e2, Vector& g, double& c) {
+  // q2 = K22'⁻¹ (f2 - K21 q): row e2 of K22'⁻¹ is x = K22'⁻¹ e (symmetric), so g = -K12 x and
+  // c = x' f2.
+  Vector e = Vector::Zero(n2_);
+  e(e2) = 1;
+  const Vector x = massless_factor().solve(e);
+  const std::vector<double> zero(static_cast<std::size_t>(n1_), 0.0);
+  total_force(zero.data(), f_);
+  g = -(cs_->blocks().k12 * x);
+  c = x.dot(f_.tail(n2_));
+}
+
 Eigen::MatrixXd DropProblem::dense_condensed(BlockCholesky& factor, bool with_pads) const {
   const PartitionedMatrix& b = cs_->blocks();
   Eigen::MatrixXd k = Eigen::MatrixXd(b.k11);

@@ -116,6 +116,9 @@ class DropProblem final : public PiecewiseLinearSystem {
   /// The massless displacements q2 at the massed displacements of states y[0..count), with the
   /// current pieces (one solve of count columns): column k of `out` (n_massless rows).
   void massless_displacements(const double* const* y, int count, Eigen::MatrixXd& out);
+  /// Massless DOF e2's displacement as c + g' q of the massed ones, on the current pieces (its
+  /// velocity, acceleration and jerk are g' of theirs: the massless forces are constant there).
+  void massless_row(int e2, Vector& g, double& c);
   /// The result of the last kinematics() call.
   const Kinematics& last_kinematics() const { return kinematics_; }
 

@@ -270,7 +270,7 @@ class DropRun {
       if (integ.exact_motion(t_, 0, probe)) {
         track_.exact_peaks_in_step(
             t_prev, t_, [&](double t, int eq, double* out) { integ.exact_motion(t, eq, out); },
-            [&](double t, Vector& y) { integ.dense(t, 0, y); });
+            [&](double t, const Vector& g, double* out) { integ.exact_motion_of(t, g, out); });
       } else {
         const double tm = 0.5 * (t_prev + t_);
         integ.dense(tm, 0, ys_);

@@ -125,18 +125,29 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
 }
 
 void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion,
-                                     const std::function<void(double, Vector&)>& state) {
+                                     const std::function<void(double, const Vector&, double*)>& motion_of) {
   const int n1 = p_.n1();
   const double tm = 0.5 * (t0 + t1);
   const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
-  // The state where component k (1: v, 3: jerk) of DOF eq crosses zero inside [a, b], whose
-  // ends have opposite signs sa, sb of it.
-  auto crossing = [&](int eq, int k, double a, double fa, double b, double fb, double* s) {
+  // A DOF's w, v, a and jerk at t: massed DOF eq itself, massless DOF e2 as c + g' q.
+  struct Target {
+    int eq;
+    Vector g;
+    double c = 0;
+  };
+  auto at = [&](const Target& x, double t, double* s) {
+    if (x.eq < n1) return motion(t, x.eq, s);
+    motion_of(t, x.g, s);
+    s[0] += x.c;
+  };
+  // The state where component k (1: v, 3: jerk) crosses zero inside [a, b], whose ends have
+  // opposite signs fa, fb of it (Illinois).
+  auto crossing = [&](const Target& x, int k, double a, double fa, double b, double fb, double* s) {
     int side = 0;
     for (int iter = 0; iter < 100 && b - a > tol; ++iter) {
       double t = b - fb * (b - a) / (fb - fa);
       if (!(t > a && t < b)) t = 0.5 * (a + b);
-      motion(t, eq, s);
+      at(x, t, s);
       if ((s[k] > 0) == (fb > 0)) {
         b = t;
         fb = s[k];
@@ -149,84 +160,48 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<v
         side = 1;
       }
     }
-    motion(0.5 * (a + b), eq, s);
+    at(x, 0.5 * (a + b), s);
   };
   auto each_pad_on = [&](int eq, double w) {
     for (std::size_t i = 0; i < pads_.size(); ++i)
       if (p_.pad_equation(static_cast<int>(i)) == eq) pads_[i].max_crush = std::max(pads_[i].max_crush, p_.pads()[i].crush(w));
   };
-  // Extrema of DOF eq: of w where v (k = 1) crosses zero, of a where the jerk (k = 3) does.
-  auto extrema = [&](int eq, NodePeaks* node) {
+  // Extrema of a DOF: of w where v (k = 1) crosses zero, of a where the jerk (k = 3) does.
+  auto extrema = [&](const Target& x, NodePeaks* node) {
     double s0[4], sm[4], s1[4], s[4];
-    motion(t0, eq, s0);
-    motion(tm, eq, sm);
-    motion(t1, eq, s1);
+    at(x, t0, s0);
+    at(x, tm, sm);
+    at(x, t1, s1);
+    const double* ends[3] = {s0, sm, s1};
+    const double times[3] = {t0, tm, t1};
     for (int k : {1, 3}) {
-      const double* ends[3] = {s0, sm, s1};
-      const double times[3] = {t0, tm, t1};
+      if (k == 3 && !node) continue;
       for (int h = 0; h < 2; ++h) {
         const double fa = ends[h][k], fb = ends[h + 1][k];
         if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
-        crossing(eq, k, times[h], fa, times[h + 1], fb, s);
+        crossing(x, k, times[h], fa, times[h + 1], fb, s);
         if (node) peak(*node, s[0], s[2]);
-        if (k == 1) each_pad_on(eq, s[0]);
+        if (k == 1) each_pad_on(x.eq, s[0]);
       }
     }
   };
+  auto target = [&](int eq) {
+    Target x{eq, {}, 0};
+    if (eq >= n1) p_.massless_row(eq - n1, x.g, x.c);
+    return x;
+  };
+  std::vector<char> done(static_cast<std::size_t>(p_.system().dofs().n_active()), 0);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
-    if (eq >= 0 && eq < n1) extrema(eq, &nodes_[i]);
+    if (eq < 0) continue;
+    extrema(target(eq), &nodes_[i]);
+    done[static_cast<std::size_t>(eq)] = 1;
   }
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const int eq = p_.pad_equation(static_cast<int>(i));
-    const bool output = std::any_of(model_.output_nodes.begin(), model_.output_nodes.end(),
-                                    [&](int n) { return dofs_.index(n, Dof::w) == eq; });
-    if (eq < n1 && !output) extrema(eq, nullptr);
-  }
-  // Pads on massless nodes: their crush at the step's start, middle and end, then where those
-  // show a top inside, its largest value (golden section to 1e-9 of the step).
-  Vector y0, ym, y1, yt;
-  bool solved = false;
-  for (std::size_t i = 0; i < pads_.size(); ++i) {
-    const int e2 = p_.pad_equation(static_cast<int>(i)) - n1;
-    if (e2 < 0) continue;
-    if (!solved) {
-      state(t0, y0);
-      state(tm, ym);
-      state(t1, y1);
-      const double* states[3] = {y0.data(), ym.data(), y1.data()};
-      p_.massless_displacements(states, 3, q2_steps_);
-      solved = true;
-    }
-    const CushionPad& pad = p_.pads()[i];
-    const double c0 = pad.crush(q2_steps_(e2, 0)), cm = pad.crush(q2_steps_(e2, 1)), c1 = pad.crush(q2_steps_(e2, 2));
-    pads_[i].max_crush = std::max({pads_[i].max_crush, c0, cm, c1});
-    if (!(cm > c0 && cm > c1)) continue;
-    Eigen::MatrixXd q2;
-    auto crush_at = [&](double t) {
-      state(t, yt);
-      const double* s[1] = {yt.data()};
-      p_.massless_displacements(s, 1, q2);
-      return pad.crush(q2(e2, 0));
-    };
-    const double r = 0.5 * (std::sqrt(5.0) - 1);
-    double lo = t0, hi = t1, x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = crush_at(x1), f2 = crush_at(x2);
-    while (hi - lo > 1e-9 * (t1 - t0)) {
-      if (f1 > f2) {
-        hi = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = hi - r * (hi - lo);
-        f1 = crush_at(x1);
-      } else {
-        lo = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = lo + r * (hi - lo);
-        f2 = crush_at(x2);
-      }
-    }
-    pads_[i].max_crush = std::max({pads_[i].max_crush, f1, f2});
+    if (done[static_cast<std::size_t>(eq)]) continue;
+    extrema(target(eq), nullptr);
+    done[static_cast<std::size_t>(eq)] = 1;
   }
 }
 

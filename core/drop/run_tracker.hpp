@@ -56,13 +56,13 @@ class RunTracker {
   void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
                      const double* yd1);
   /// The same from the exact solution (ExactIntegrator): motion(t, eq, out) gives massed DOF
-  /// eq's w, v, a and jerk at t in [t0, t1], state(t, y) the whole state. The extrema of w and
-  /// of a are located where v and the jerk change sign (at the step's ends and middle, then by
-  /// regula falsi), so the peaks are those of the solution itself; the largest crush of pads on
-  /// massed nodes with them, of pads on massless nodes by a golden-section search of their
-  /// crush where the three samples show a top inside the step.
+  /// eq's w, v, a and jerk at t in [t0, t1], motion_of(t, g, out) those of the combination
+  /// g' q (massless DOFs are c + g' q, DropProblem::massless_row). The extrema of w and of a
+  /// are located where v and the jerk change sign (at the step's ends and middle, then by
+  /// regula falsi), so the peaks of every output node and the largest crush of every pad are
+  /// those of the solution itself.
   void exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion,
-                           const std::function<void(double, Vector&)>& state);
+                           const std::function<void(double, const Vector&, double*)>& motion_of);
   void on_event(const PadEvent& e);
   /// The structure at the last sample that made a history row.
   Snapshot snapshot(double t, long row) const;

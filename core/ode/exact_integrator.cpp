@@ -37,16 +37,18 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : std::numeric_limits<double>::infinity();
   if (options_.max_step > 0) h_ = std::min(h_, options_.max_step);
   system_.roots(t, y.data(), g_.data());
-  // A root function that is zero at the restart (a contact point just left) is judged by its
-  // value a little later, as CVODE does: where it goes negative it can rise through zero again.
-  if (std::find(g_.begin(), g_.end(), 0.0) != g_.end()) {
-    const double dt = std::max(1e3 * std::numeric_limits<double>::epsilon() * std::abs(t), 1e-9 * std::min(h_, 1.0));
-    std::vector<double> later(g_.size());
-    state_at(t + dt, scratch_);
-    system_.roots(t + dt, scratch_.data(), later.data());
-    for (std::size_t k = 0; k < g_.size(); ++k)
-      if (g_[k] == 0) g_[k] = later[k];
-  }
+  // A root function whose value at the restart is round-off (it moves more in the next 1e-9 of
+  // a step than its size: the separation of a pad that has just come into contact, +7e-16 at
+  // the contact point, random seed 1869; the contact of one that has just separated, -2e-16,
+  // seed 606) is judged by its value a little later: where it goes negative it can rise through
+  // zero again, and the first trial of the root search lies beyond the round-off. One that is
+  // truly above zero stays there.
+  const double dt = std::max(1e3 * std::numeric_limits<double>::epsilon() * std::abs(t), 1e-9 * std::min(h_, 1.0));
+  std::vector<double> later(g_.size());
+  state_at(t + dt, scratch_);
+  system_.roots(t + dt, scratch_.data(), later.data());
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    if (later[k] < 0 && (g_[k] >= 0 || std::abs(g_[k]) < std::abs(later[k] - g_[k]))) g_[k] = later[k];
 }
 
 void ExactIntegrator::state_at(double t, Vector& y) const {
@@ -130,6 +132,39 @@ double ExactIntegrator::graze(double t0, double t1, const std::vector<double>& g
   return t_hi;
 }
 
+double ExactIntegrator::locate(double t0, double t1, const std::vector<std::size_t>& crossed, Vector& y, std::vector<double>& g) {
+  // Regula falsi (Illinois) on the largest of the crossed root functions, bracketed by
+  // [t0, t1], where they are below zero at t0 (g_) and one is at or above it at t1 (g).
+  double a = t0, b = t1, ga = -std::numeric_limits<double>::infinity(), gb = ga;
+  for (std::size_t k : crossed) {
+    ga = std::max(ga, g_[k]);
+    gb = std::max(gb, g[k]);
+  }
+  const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
+  Vector ym(y.size());
+  std::vector<double> gm_all(g.size());
+  int side = 0;
+  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
+    double tm = b - gb * (b - a) / (gb - ga);
+    if (!(tm > a && tm < b)) tm = 0.5 * (a + b);
+    const double gm = largest_root(tm, crossed, ym, gm_all);
+    if (gm >= 0) {
+      b = tm;
+      gb = gm;
+      y = ym;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = tm;
+      ga = gm;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  system_.roots(b, y.data(), g.data());
+  return b;
+}
+
 StepResult ExactIntegrator::step(double& t, Vector& y) {
   if (options_.max_steps > 0 && stats_.steps >= options_.max_steps)
     throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(options_.max_steps) + " steps");
@@ -143,13 +178,15 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
   std::vector<std::size_t> crossed;
   for (std::size_t k = 0; k < g.size(); ++k)
     if (g_[k] < 0 && g[k] >= 0) crossed.push_back(k);
-  if (crossed.empty()) {
-    const double t_hi = graze(t0, t1, g, crossed);
-    if (!crossed.empty()) {  // the step ends at the graze's top: its first crossing lies before
-      t1 = t_hi;
-      state_at(t1, y);
-      system_.roots(t1, y.data(), g.data());
-    }
+  if (!crossed.empty()) t1 = locate(t0, t1, crossed, y, g);
+  // Grazes before the step's end (or its first root): the step ends at the first of them.
+  std::vector<std::size_t> grazed;
+  const double t_hi = graze(t0, t1, g, grazed);
+  if (!grazed.empty()) {
+    state_at(t_hi, y);
+    system_.roots(t_hi, y.data(), g.data());
+    t1 = locate(t0, t_hi, grazed, y, g);
+    crossed = grazed;
   }
   if (crossed.empty()) {
     t_ = t = t1;
@@ -157,39 +194,9 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
     std::fill(found_.begin(), found_.end(), 0);
     return t1 >= t_stop_ ? StepResult::stop : StepResult::step;
   }
-  // Regula falsi (Illinois) on the largest of the crossed root functions, bracketed by the step.
-  double a = t0, b = t1, ga = -std::numeric_limits<double>::infinity(), gb = ga;
-  for (std::size_t k : crossed) {
-    ga = std::max(ga, g_[k]);
-    gb = std::max(gb, g[k]);
-  }
-  const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
-  Vector ym(y.size());
-  std::vector<double> gm_all(g.size());
-  int side = 0;
-  Vector yb = y;
-  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
-    double tm = b - gb * (b - a) / (gb - ga);
-    if (!(tm > a && tm < b)) tm = 0.5 * (a + b);
-    const double gm = largest_root(tm, crossed, ym, gm_all);
-    if (gm >= 0) {
-      b = tm;
-      gb = gm;
-      yb = ym;
-      if (side == -1) ga *= 0.5;
-      side = -1;
-    } else {
-      a = tm;
-      ga = gm;
-      if (side == 1) gb *= 0.5;
-      side = 1;
-    }
-  }
-  y = yb;
-  system_.roots(b, y.data(), g.data());
   for (std::size_t k = 0; k < g.size(); ++k) found_[k] = g_[k] < 0 && g[k] >= 0 ? 1 : 0;
   g_ = g;
-  t_ = t = b;
+  t_ = t = t1;
   return StepResult::root;
 }
 

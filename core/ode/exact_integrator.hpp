@@ -49,6 +49,10 @@ class ExactIntegrator final : public Stepper {
     trajectory_.motion(t - t_piece_, i, out);
     return true;
   }
+  bool exact_motion_of(double t, const Vector& g, double* out) const override {
+    trajectory_.motion_of(t - t_piece_, g, out);
+    return true;
+  }
 
  private:
   // The state y at time t of the current piece.
@@ -58,6 +62,9 @@ class ExactIntegrator final : public Stepper {
   // through the three values comes near zero, searched for their largest value. Appends them
   // to `grazed`; returns the earliest time where one of them is at or above zero (t1: none).
   double graze(double t0, double t1, const std::vector<double>& g1, std::vector<std::size_t>& grazed);
+  // The first crossing of root functions `crossed` in [t0, t1] (below zero at t0, one of them
+  // at or above zero at t1 with y, g there), to a few ulps; leaves y and g at it.
+  double locate(double t0, double t1, const std::vector<std::size_t>& crossed, Vector& y, std::vector<double>& g);
   // The largest of root functions `which` at t (g: scratch).
   double largest_root(double t, const std::vector<std::size_t>& which, Vector& y, std::vector<double>& g);
 

@@ -205,6 +205,17 @@ void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
   out[3] = row.dot(d3_);
 }
 
+void PiecePropagator::Trajectory::motion_of(double tau, const Vector& g, double* out) const {
+  const int n = piece_->size();
+  // Modal derivatives first (as motion() does for one DOF), then g' Phi applied to them.
+  motion(tau, 0, out);
+  const Vector r = piece_->phi_.transpose() * g;
+  out[0] = r.dot(eta_);
+  out[1] = r.dot(deta_);
+  out[2] = r.dot(d2_.head(n));
+  out[3] = r.dot(d3_.head(n));
+}
+
 void PiecePropagator::Trajectory::at(double tau, double* q, double* v, double* work) const {
   modal_at(tau, eta_, deta_);
   const int n = piece_->size();

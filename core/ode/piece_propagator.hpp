@@ -61,6 +61,8 @@ class PiecePropagator {
     void at(double tau, double* q, double* v, double* work = nullptr) const;
     /// DOF i's displacement, velocity, acceleration and jerk at tau: out[0..3].
     void motion(double tau, int i, double* out) const;
+    /// The same of the combination g' q of the DOFs.
+    void motion_of(double tau, const Vector& g, double* out) const;
     bool empty() const { return piece_ == nullptr; }
 
    private:

@@ -51,6 +51,8 @@ class Stepper {
   /// acceleration and jerk at t inside the last step (out[0..3]), for peaks at the exact
   /// extrema. Returns false (out untouched) where it does not.
   virtual bool exact_motion(double /*t*/, int /*i*/, double* /*out*/) const { return false; }
+  /// The same of the combination g' q of the second-order DOFs.
+  virtual bool exact_motion_of(double /*t*/, const Vector& /*g*/, double* /*out*/) const { return false; }
 };
 
 }  // namespace dropgrid
