@@ -27,6 +27,12 @@ void run_model(benchmark::State& state, Model& m) {
   state.counters["rhs"] = static_cast<double>(r.stats.rhs_evals);
   state.counters["events"] = static_cast<double>(r.events_count);
   state.counters["dofs"] = s.dofs().n_active();
+  state.counters["massed"] = s.n_massed();
+  if (r.stats.propagators > 0) state.counters["propagators"] = static_cast<double>(r.stats.propagators);
+  // Time per event (exact: its cost is the propagators and the root searches at events).
+  if (r.events_count > 0)
+    state.counters["s_per_event"] = benchmark::Counter(static_cast<double>(r.events_count), benchmark::Counter::kIsIterationInvariantRate |
+                                                                                        benchmark::Counter::kInvert);
 }
 
 // Argument: -log10(rtol) (atol stays the spec's 1e-10 in). 8 is the spec's default.
@@ -45,6 +51,29 @@ BENCHMARK_CAPTURE(BM_M37, bdf, Integrator::bdf)->Apply(tolerances);
 BENCHMARK_CAPTURE(BM_M37, adams, Integrator::adams)->Apply(tolerances);
 BENCHMARK_CAPTURE(BM_M37, erk, Integrator::erk)->Apply(tolerances);
 BENCHMARK_CAPTURE(BM_M37, rk4, Integrator::rk4)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+// exact (issue 16): target under 0.5 ms, and at least 10x faster than erk at rtol 1e-8 in the
+// same run (its rtol plays no part).
+BENCHMARK_CAPTURE(BM_M37, exact, Integrator::exact)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A grid of nx x ny nodes (argument: nx = ny) with a pad at every fourth node, 20 ms, with
+// exact and the SUNDIALS integrators side by side: the size up to which exact pays
+// (ExactIntegrator::kMaxDofs).
+void BM_GridExact(benchmark::State& state, Integrator integrator) {
+  const int n = static_cast<int>(state.range(0));
+  Model m = make_grid_model({.nx = n, .ny = n, .pad_every = 4});
+  m.analysis.given = true;
+  m.analysis.t_end = 0.02;
+  m.analysis.output_interval = 1e-3;
+  m.analysis.integrator = integrator;
+  m.output_nodes = {0};
+  run_model(state, m);
+}
+void grid_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgName("n")->Arg(10)->Arg(20)->Arg(30)->Arg(40)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+}
+BENCHMARK_CAPTURE(BM_GridExact, exact, Integrator::exact)->Apply(grid_sizes);
+BENCHMARK_CAPTURE(BM_GridExact, bdf, Integrator::bdf)->Apply(grid_sizes);
+BENCHMARK_CAPTURE(BM_GridExact, erk, Integrator::erk)->Apply(grid_sizes);
 
 void BM_GridDrop(benchmark::State& state) {
   Model m = make_grid_model({.nx = 100, .ny = 40, .pad_every = 4});

@@ -57,7 +57,7 @@ IntegratorOptions integrator_options(const Analysis& an) {
   io.atol = an.atol;
   if (an.integrator == Integrator::rk4) io.h = an.h;  // the contract's h is rk4's step only
   io.t_stop = an.t_end;
-  // exact: a piece without oscillation (free flight) still looks at its roots once per row.
+  // exact: a piece that does not oscillate (free flight) still looks at its roots once per row.
   if (an.integrator == Integrator::exact) io.max_step = an.output_interval;
   io.max_steps = an.max_steps;
   io.iterative_newton = an.newton_solver == NewtonSolver::automatic;

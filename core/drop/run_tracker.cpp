@@ -128,7 +128,9 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<v
                                      const std::function<void(double, const Vector&, double*)>& motion_of) {
   const int n1 = p_.n1();
   const double tm = 0.5 * (t0 + t1);
-  const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t1));
+  // An extremum's value is flat in time: located to 1e-7 of the step (an eighth of a period at
+  // most), it is off by ~(omega 1e-7 h)² / 2 < 1e-15 of the motion.
+  const double tol = 1e-7 * (t1 - t0);
   // A DOF's w, v, a and jerk at t: massed DOF eq itself, massless DOF e2 as c + g' q.
   struct Target {
     int eq;

@@ -34,8 +34,7 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   y_piece_ = y;
   t_ = t;
   const double w = piece_->highest_frequency();
-  h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : std::numeric_limits<double>::infinity();
-  if (options_.max_step > 0) h_ = std::min(h_, options_.max_step);
+  h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : options_.max_step > 0 ? options_.max_step : std::numeric_limits<double>::infinity();
   system_.roots(t, y.data(), g_.data());
   // A root function whose value at the restart is round-off (it moves more in the next 1e-9 of
   // a step than its size: the separation of a pad that has just come into contact, +7e-16 at
@@ -178,7 +177,17 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
   std::vector<std::size_t> crossed;
   for (std::size_t k = 0; k < g.size(); ++k)
     if (g_[k] < 0 && g[k] >= 0) crossed.push_back(k);
-  if (!crossed.empty()) t1 = locate(t0, t1, crossed, y, g);
+  // The first crossing of them; another function may have crossed before it (the largest of
+  // a set crosses where its first member does, but only the set is watched): then the first
+  // of those, until none crossed earlier.
+  while (!crossed.empty()) {
+    t1 = locate(t0, t1, crossed, y, g);
+    std::vector<std::size_t> earlier;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      if (g_[k] < 0 && g[k] >= 0 && std::find(crossed.begin(), crossed.end(), k) == crossed.end()) earlier.push_back(k);
+    if (earlier.empty()) break;
+    crossed = earlier;
+  }
   // Grazes before the step's end (or its first root): the step ends at the first of them.
   std::vector<std::size_t> grazed;
   const double t_hi = graze(t0, t1, g, grazed);

@@ -178,7 +178,8 @@ void PiecePropagator::Trajectory::modal_at(double tau, Vector& eta, Vector& deta
   }
 }
 
-void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
+void PiecePropagator::Trajectory::evaluate(double tau) const {
+  if (tau == cached_tau_) return;
   modal_at(tau, eta_, deta_);
   const PiecePropagator& pc = *piece_;
   // From the modal equations: the second derivative p - (Phi' C Phi) eta' - k eta, the third
@@ -198,7 +199,12 @@ void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
     d2_.noalias() -= pc.cm_ * deta_;
     d3_.noalias() -= pc.cm_ * d2_;
   }
-  const auto row = pc.phi_.row(i);
+  cached_tau_ = tau;
+}
+
+void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
+  evaluate(tau);
+  const auto row = piece_->phi_.row(i);
   out[0] = row.dot(eta_);
   out[1] = row.dot(deta_);
   out[2] = row.dot(d2_);
@@ -206,18 +212,16 @@ void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
 }
 
 void PiecePropagator::Trajectory::motion_of(double tau, const Vector& g, double* out) const {
-  const int n = piece_->size();
-  // Modal derivatives first (as motion() does for one DOF), then g' Phi applied to them.
-  motion(tau, 0, out);
+  evaluate(tau);
   const Vector r = piece_->phi_.transpose() * g;
   out[0] = r.dot(eta_);
   out[1] = r.dot(deta_);
-  out[2] = r.dot(d2_.head(n));
-  out[3] = r.dot(d3_.head(n));
+  out[2] = r.dot(d2_);
+  out[3] = r.dot(d3_);
 }
 
 void PiecePropagator::Trajectory::at(double tau, double* q, double* v, double* work) const {
-  modal_at(tau, eta_, deta_);
+  evaluate(tau);
   const int n = piece_->size();
   Eigen::Map<Vector>(q, n).noalias() = piece_->phi_ * eta_;
   Eigen::Map<Vector>(v, n).noalias() = piece_->phi_ * deta_;

@@ -26,6 +26,7 @@
 
 #include <Eigen/Dense>
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include "core/linalg/sparse_types.hpp"
@@ -67,12 +68,16 @@ class PiecePropagator {
 
    private:
     void modal_at(double tau, Vector& eta, Vector& deta) const;
+    // The modal state and its second and third derivatives at tau, into eta_, deta_, d2_, d3_
+    // (kept: the drop run asks for many DOFs at the same times).
+    void evaluate(double tau) const;
     const PiecePropagator* piece_ = nullptr;
     Vector eta0_, deta0_, p_;
     Eigen::VectorXd w0_;  // the block's state at the start
     Eigen::VectorXcd a_;  // V^-1 (B w0 + r)
     double h0_ = 0;       // H at the start
     mutable Vector eta_, deta_, d2_, d3_;
+    mutable double cached_tau_ = std::numeric_limits<double>::quiet_NaN();
   };
 
  private:

@@ -40,7 +40,7 @@ struct IntegratorOptions {
   std::optional<double> h;
   int max_order = 0;        // bdf, adams: highest order used (0: CVODE's, 5 and 12)
   double t_stop = 0;        // never step past this time
-  double max_step = 0;      // exact: the longest step between two looks at the roots (0 = none)
+  double max_step = 0;      // exact: the step between two looks at the roots of a piece that does not oscillate (0 = none)
   long max_steps = 0;       // steps allowed in all, over every restart (0 = no limit)
   bool iterative_newton = true;  // ask OdeSystem::newton_solve_iterative first (bdf, adams)
 };
