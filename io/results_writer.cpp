@@ -89,6 +89,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count}, {"restarts", r.restarts},
                 {"newton_setups", r.stats.newton_setups},
                 {"iterative_solves", r.stats.iterative_solves}, {"cg_iterations", r.stats.linear_iterations}, {"wall_time_s", r.wall_time_s}};
+  if (m.analysis.integrator == Integrator::exact) s["stats"]["propagators"] = r.stats.propagators;
   json nodes = json::object();
   for (const NodePeaks& n : r.nodes)
     nodes[std::to_string(n.node_id)] = {{"peak_accel_g", n.peak_accel_g}, {"min_accel_g", n.min_accel_g},

@@ -291,6 +291,27 @@ TEST(Drop, EnergyBalanceClosesWithTheDampingTerm) {
   EXPECT_GT(without_damping, 100 * e.balance_error);
 }
 
+TEST(Exact, ModelsAboveItsSizeAreRefusedNamingTheLimit) {
+  // A 32 x 32 grid has 1024 massed DOFs, above ExactIntegrator::kMaxDofs = 1000: an error on
+  // analysis.integrator that names both numbers and what to use instead.
+  Model m = make_grid_model({.nx = 32, .ny = 32, .pad_every = 4});
+  m.analysis.given = true;
+  m.analysis.t_end = 0.01;
+  m.analysis.output_interval = 1e-3;
+  m.analysis.integrator = Integrator::exact;
+  StructuralSystem s(m);
+  try {
+    DropProblem p(s);
+    FAIL() << "accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.key(), "analysis.integrator");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("1000"), std::string::npos) << what;
+    EXPECT_NE(what.find("1024"), std::string::npos) << what;
+    EXPECT_NE(what.find("bdf or erk"), std::string::npos) << what;
+  }
+}
+
 TEST(Exact, DampedM37ClosesItsBalanceToRoundOffAndAgreesWithBdf) {
   // The dashpot couples the modes (the first-order path of PiecePropagator) and Rayleigh's beta
   // acts on the pad-free K*. exact's damping work is H's fall on each piece, bdf's the

@@ -121,7 +121,7 @@ class DropRun {
     std::vector<int> found = window.roots_to_apply(r, t_);
     bool inside = r == StepResult::root;  // a root inside the step: t_hi brackets it
     double t_hi = inside ? integ.internal_time() : t_;
-    if (found.empty() && r == StepResult::step && find_graze(integ, t_prev, found, t_hi)) inside = true;
+    if (found.empty() && r == StepResult::step && !integ.finds_grazes() && find_graze(integ, t_prev, found, t_hi)) inside = true;
     const bool change = !found.empty();
     emit_rows_inside(integ, t_prev, change);
     sample_step(integ, t_prev);
@@ -266,11 +266,9 @@ class DropRun {
   void sample_step(Stepper& integ, double t_prev) {
     integ.dense(t_, 1, ydot_);
     if (t_ - t_prev > 1e-6 * an_.output_interval) {
-      double probe[4];
-      if (integ.exact_motion(t_, 0, probe)) {
-        track_.exact_peaks_in_step(
-            t_prev, t_, [&](double t, int eq, double* out) { integ.exact_motion(t, eq, out); },
-            [&](double t, const Vector& g, double* out) { integ.exact_motion_of(t, g, out); });
+      MotionSeries probe;
+      if (integ.exact_series(t_prev, t_, 0, nullptr, probe)) {
+        track_.exact_peaks_in_step(t_prev, t_, [&](int eq, const Vector* g, MotionSeries& w) { integ.exact_series(t_prev, t_, eq, g, w); });
       } else {
         const double tm = 0.5 * (t_prev + t_);
         integ.dense(tm, 0, ys_);
@@ -286,6 +284,7 @@ class DropRun {
   void restart_at_event(Stepper& integ, const std::vector<int>& found) {
     for (const PadEvent& e : problem_.handle_roots(t_, y_.data(), found.data())) report(e);
     integ.reinit(t_, y_);
+    track_.on_restart();
     ++result_.restarts;
     problem_.rhs(t_, y_.data(), ydot_.data());
     track_.sample(y_.data(), ydot_.data(), nullptr);

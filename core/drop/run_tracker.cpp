@@ -124,24 +124,20 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
   }
 }
 
-void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion,
-                                     const std::function<void(double, const Vector&, double*)>& motion_of) {
+void RunTracker::exact_peaks_in_step(double t0, double t1,
+                                     const std::function<void(int, const Vector*, MotionSeries&)>& series) {
   const int n1 = p_.n1();
   const double tm = 0.5 * (t0 + t1);
   // An extremum's value is flat in time: located to 1e-7 of the step (an eighth of a period at
   // most), it is off by ~(omega 1e-7 h)² / 2 < 1e-15 of the motion.
   const double tol = 1e-7 * (t1 - t0);
-  // A DOF's w, v, a and jerk at t: massed DOF eq itself, massless DOF e2 as c + g' q.
+  // A DOF's w, v, a and jerk at t from its series over the step: massed DOF eq itself,
+  // massless DOF e2 as c + g' q.
   struct Target {
     int eq;
-    Vector g;
-    double c = 0;
+    MotionSeries w;
   };
-  auto at = [&](const Target& x, double t, double* s) {
-    if (x.eq < n1) return motion(t, x.eq, s);
-    motion_of(t, x.g, s);
-    s[0] += x.c;
-  };
+  auto at = [&](const Target& x, double t, double* s) { x.w.at(t, s); };
   // The state where component k (1: v, 3: jerk) crosses zero inside [a, b], whose ends have
   // opposite signs fa, fb of it (Illinois).
   auto crossing = [&](const Target& x, int k, double a, double fa, double b, double fb, double* s) {
@@ -188,8 +184,18 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const std::function<v
     }
   };
   auto target = [&](int eq) {
-    Target x{eq, {}, 0};
-    if (eq >= n1) p_.massless_row(eq - n1, x.g, x.c);
+    Target x{eq, {}};
+    if (eq < n1) {
+      series(eq, nullptr, x.w);
+    } else {
+      auto it = massless_rows_.find(eq);
+      if (it == massless_rows_.end()) {
+        it = massless_rows_.emplace(eq, std::pair<Vector, double>()).first;
+        p_.massless_row(eq - n1, it->second.first, it->second.second);
+      }
+      series(-1, &it->second.first, x.w);
+      x.w.c[0] += it->second.second;
+    }
     return x;
   };
   std::vector<char> done(static_cast<std::size_t>(p_.system().dofs().n_active()), 0);

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include "core/drop/drop_problem.hpp"
+#include "core/ode/stepper.hpp"
 #include "elements/grid_member.hpp"
 
 namespace dropgrid {
@@ -55,15 +57,16 @@ class RunTracker {
   /// values at its start (0), middle (m) and end (1).
   void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
                      const double* yd1);
-  /// The same from the exact solution (ExactIntegrator): motion(t, eq, out) gives massed DOF
-  /// eq's w, v, a and jerk at t in [t0, t1], motion_of(t, g, out) those of the combination
-  /// g' q (massless DOFs are c + g' q, DropProblem::massless_row). The extrema of w and of a
-  /// are located where v and the jerk change sign (at the step's ends and middle, then by
-  /// regula falsi), so the peaks of every output node and the largest crush of every pad are
-  /// those of the solution itself.
-  void exact_peaks_in_step(double t0, double t1, const std::function<void(double, int, double*)>& motion,
-                           const std::function<void(double, const Vector&, double*)>& motion_of);
+  /// The same from the exact solution (ExactIntegrator): series(eq, nullptr, w) gives massed
+  /// DOF eq's motion over the step [t0, t1] as a series, series(-1, &g, w) that of the
+  /// combination g' q (massless DOFs are c + g' q, DropProblem::massless_row). The extrema of
+  /// w and of a are located where v and the jerk change sign (at the step's ends and middle,
+  /// then by regula falsi), so the peaks of every output node and the largest crush of every
+  /// pad are those of the solution itself.
+  void exact_peaks_in_step(double t0, double t1, const std::function<void(int, const Vector*, MotionSeries&)>& series);
   void on_event(const PadEvent& e);
+  /// After every restart of the integrator: the pieces of the pad laws may have changed.
+  void on_restart() { massless_rows_.clear(); }
   /// The structure at the last sample that made a history row.
   Snapshot snapshot(double t, long row) const;
 
@@ -91,6 +94,7 @@ class RunTracker {
   std::vector<MemberEndForces> end_forces_;    // at the last sample
   std::vector<double> pad_force_, pad_crush_;  // at the last history row
   bool started_ = false;
+  std::map<int, std::pair<Vector, double>> massless_rows_;  // massless DOF -> (g, c) of the pieces in force
 };
 
 }  // namespace dropgrid

@@ -32,6 +32,7 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   trajectory_ = PiecePropagator::Trajectory(*piece_, y.data(), y.data() + n_, system_.piece_force());
   t_piece_ = t;
   y_piece_ = y;
+  series_t_ = std::numeric_limits<double>::quiet_NaN();
   t_ = t;
   const double w = piece_->highest_frequency();
   h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : options_.max_step > 0 ? options_.max_step : std::numeric_limits<double>::infinity();
@@ -63,6 +64,24 @@ void ExactIntegrator::dense(double t, int k, Vector& out) {
   state_at(t, scratch_);
   out.resize(scratch_.size());
   system_.rhs(t, scratch_.data(), out.data());  // exact: the solution satisfies the equations
+}
+
+bool ExactIntegrator::exact_series(double t0, double t1, int i, const Vector* g, MotionSeries& out) {
+  const double tm = 0.5 * (t0 + t1);
+  if (tm != series_t_ || piece_ != series_piece_) {
+    trajectory_.derivatives(tm - t_piece_, kSeriesOrder, series_d_);
+    series_t_ = tm;
+    series_piece_ = piece_;
+  }
+  const Vector row = g ? Vector(piece_->modes().transpose() * *g) : Vector(piece_->modes().row(i).transpose());
+  out.tm = tm;
+  out.c.resize(kSeriesOrder + 1);
+  double factorial = 1;
+  for (int j = 0; j <= kSeriesOrder; ++j) {
+    if (j > 1) factorial *= j;
+    out.c[static_cast<std::size_t>(j)] = row.dot(series_d_.col(j)) / factorial;
+  }
+  return true;
 }
 
 void ExactIntegrator::set_stop_time(double t) { t_stop_ = std::min(t, options_.t_stop); }

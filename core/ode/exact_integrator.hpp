@@ -4,11 +4,18 @@
 // from it where they are, and events are located on its root functions.
 //
 // Steps are only where the root functions are looked at: an eighth of the period of the piece's
-// highest frequency (kStepsPerPeriod), so that a root function, made of the modes' motions,
-// cannot cross zero and come back between two looks unseen unless it only grazes zero (the drop
-// run looks at the middle of every step for those too). A root function that crossed inside a
-// step is located by regula falsi (Illinois) on the exact solution, to a few ulps of the time:
-// its step ends just past the crossing. rtol and atol play no part: nothing is approximated.
+// fastest rate (kStepsPerPeriod; output_interval where nothing oscillates), so that a root
+// function, made of the modes' motions, crosses zero at most once between two looks unless it
+// grazes zero and falls back: for those, the middle of the step is looked at too, and where the
+// parabola through the three values comes near zero its top is searched for (graze()). A root
+// function that crossed is located by regula falsi (Illinois) on the exact solution, to a few
+// ulps of the time, and so is any other that crossed before it: the step ends just past the
+// first crossing. At a restart, a root function whose value is round-off is judged by its value
+// just after. rtol and atol play no part: nothing is approximated.
+//
+// Inside a step, each DOF's motion is also its Taylor series about the step's middle
+// (exact_series: the modal equations' own derivatives, to round-off over the step), on which
+// the drop run finds the exact extrema of displacements, accelerations and crushes.
 //
 // Propagators are kept per stiffness of the piece (PiecewiseLinearSystem::stiffness_key): a
 // run that comes back to a combination of pad pieces, and every piece that differs only in its
@@ -28,10 +35,15 @@ namespace dropgrid {
 
 class ExactIntegrator final : public Stepper {
  public:
-  /// The largest model solved exactly, in massed DOFs (docs/model-format-extensions.md: a
-  /// propagator costs O(n³) per combination of pad pieces and every look O(n²)).
-  static constexpr int kMaxDofs = 2000;
-  /// Looks at the root functions per period of the highest frequency.
+  /// The largest model solved exactly, in massed DOFs. A propagator costs O(n³) per
+  /// combination of pad stiffnesses and every look O(n²): measured (bench_drop BM_GridExact,
+  /// 20 ms drops of grids on report pads, one propagator), exact is 3 to 5 times faster than
+  /// bdf and erk at 100 massed DOFs, even at 400 and 2 to 4 times slower at 900; at 1000 a
+  /// propagator takes about a second. Above, the SUNDIALS methods are the tool.
+  static constexpr int kMaxDofs = 1000;
+  /// Looks at the root functions per period of the fastest rate. Measured on random seeds
+  /// 1-3000: with 4, two grazes were missed (seeds 1252 and 1824), with 8 none; M37 takes 179
+  /// and 353 steps.
   static constexpr double kStepsPerPeriod = 8;
 
   ExactIntegrator(PiecewiseLinearSystem& system, const IntegratorOptions& options, double t0, const Vector& y0);
@@ -40,6 +52,7 @@ class ExactIntegrator final : public Stepper {
   StepResult step(double& t, Vector& y) override;
   bool integrate_to(double, const Vector&, double, Vector&) override { return false; }
   bool refines_roots() const override { return false; }
+  bool finds_grazes() const override { return true; }
   void dense(double t, int k, Vector& out) override;
   std::vector<int> roots_found() override { return found_; }
   void set_stop_time(double t) override;
@@ -53,6 +66,10 @@ class ExactIntegrator final : public Stepper {
     trajectory_.motion_of(t - t_piece_, g, out);
     return true;
   }
+  /// Terms of the series of exact_series: over an eighth of the fastest period (|lambda| s <=
+  /// pi/8 from the middle) the remainder is below (pi/8)^25 / 25! ~ 1e-35 of the motion.
+  static constexpr int kSeriesOrder = 24;
+  bool exact_series(double t0, double t1, int i, const Vector* g, MotionSeries& out) override;
 
  private:
   // The state y at time t of the current piece.
@@ -86,6 +103,9 @@ class ExactIntegrator final : public Stepper {
   std::vector<int> found_;
   IntegratorStats stats_;
   mutable Vector scratch_;
+  Eigen::MatrixXd series_d_;  // the modal derivatives at series_t_ (exact_series)
+  double series_t_ = std::numeric_limits<double>::quiet_NaN();
+  const PiecePropagator* series_piece_ = nullptr;
 };
 
 }  // namespace dropgrid

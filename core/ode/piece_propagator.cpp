@@ -32,7 +32,6 @@ PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, cons
   const double kmax = std::max(kj.cwiseAbs().maxCoeff(), k_scale);
   for (int j = 0; j < n; ++j)
     if (std::abs(kj(j)) <= kRigid * kmax) kj(j) = 0;
-  omega_max_ = std::sqrt(std::max(0.0, kj.maxCoeff()));
 
   cm_ = phi_.transpose() * c * phi_;
   const Eigen::MatrixXd& cm = cm_;
@@ -47,6 +46,9 @@ PiecePropagator::PiecePropagator(const Vector& m, const Eigen::MatrixXd& c, cons
       }
   modes_.reserve(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) modes_.emplace_back(kj(j), cmax > 0 ? cm(j, j) : 0.0);
+  // The fastest rate of any mode: |lambda| <= sqrt|k| + c (an oscillation, a growth, or the fast
+  // decay of an overdamped mode).
+  for (const DampedMode& mode : modes_) omega_max_ = std::max(omega_max_, std::sqrt(std::abs(mode.stiffness())) + std::abs(mode.damping()));
   if (classical) return;
 
   // Coupled. Rigid-body modes the damping does not touch (C phi = 0) move freely; the rest of
@@ -200,6 +202,25 @@ void PiecePropagator::Trajectory::evaluate(double tau) const {
     d3_.noalias() -= pc.cm_ * d2_;
   }
   cached_tau_ = tau;
+}
+
+void PiecePropagator::Trajectory::derivatives(double tau, int order, Eigen::MatrixXd& d) const {
+  evaluate(tau);
+  const PiecePropagator& pc = *piece_;
+  const int n = pc.size();
+  d.resize(n, order + 1);
+  d.col(0) = eta_;
+  if (order >= 1) d.col(1) = deta_;
+  Vector k(n);
+  for (int j = 0; j < n; ++j) k(j) = pc.modes_[static_cast<std::size_t>(j)].stiffness();
+  for (int j = 2; j <= order; ++j) {
+    d.col(j) = -k.cwiseProduct(d.col(j - 2));
+    if (j == 2) d.col(j) += p_;
+    if (pc.classical())
+      d.col(j) -= pc.cm_.diagonal().cwiseProduct(d.col(j - 1));
+    else
+      d.col(j).noalias() -= pc.cm_ * d.col(j - 1);
+  }
 }
 
 void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {

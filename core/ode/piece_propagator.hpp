@@ -47,7 +47,7 @@ class PiecePropagator {
   int size() const { return static_cast<int>(m_.size()); }
   /// Whether the modes are uncoupled (every mode a DampedMode).
   bool classical() const { return coupled_.empty(); }
-  /// The largest circular frequency of the piece, sqrt(max k_j) (over |lambda| where coupled).
+  /// The fastest rate of the piece: the largest sqrt|k_j| + c_j (|lambda| where coupled).
   double highest_frequency() const { return omega_max_; }
   const Eigen::MatrixXd& modes() const { return phi_; }
   const std::vector<DampedMode>& modal_equations() const { return modes_; }
@@ -64,6 +64,10 @@ class PiecePropagator {
     void motion(double tau, int i, double* out) const;
     /// The same of the combination g' q of the DOFs.
     void motion_of(double tau, const Vector& g, double* out) const;
+    /// The modal derivatives eta^(j)(tau), j = 0 .. order, as the columns of d (n x order+1),
+    /// by the modal equations' recurrence eta^(j+2) = [j = 0] p - (Phi' C Phi) eta^(j+1) -
+    /// k eta^(j).
+    void derivatives(double tau, int order, Eigen::MatrixXd& d) const;
     bool empty() const { return piece_ == nullptr; }
 
    private:

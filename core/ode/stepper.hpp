@@ -24,6 +24,29 @@ struct IntegratorStats {
 
 enum class StepResult { step, root, stop };
 
+/// One DOF's displacement inside a step as its Taylor polynomial about the step's middle tm,
+/// w(tm + s) = sum_j c_j s^j (ExactIntegrator: the exact solution's own derivatives, to
+/// round-off over the step).
+struct MotionSeries {
+  double tm = 0;
+  std::vector<double> c;
+  /// The value and its first three derivatives at t (out[0..3]), by one Horner pass.
+  void at(double t, double* out) const {
+    const double s = t - tm;
+    double d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+    for (std::size_t j = c.size(); j-- > 0;) {
+      d3 = d3 * s + d2;
+      d2 = d2 * s + d1;
+      d1 = d1 * s + d0;
+      d0 = d0 * s + c[j];
+    }
+    out[0] = d0;
+    out[1] = d1;
+    out[2] = 2 * d2;
+    out[3] = 6 * d3;
+  }
+};
+
 class Stepper {
  public:
   virtual ~Stepper() = default;
@@ -38,6 +61,9 @@ class Stepper {
   virtual bool integrate_to(double t0, const Vector& y0, double t1, Vector& y) = 0;
   /// Whether integrate_to refines the states at roots.
   virtual bool refines_roots() const = 0;
+  /// Whether the stepper finds the roots that rise through zero and fall back inside a step
+  /// itself (the drop run looks for them otherwise).
+  virtual bool finds_grazes() const { return false; }
   /// k-th derivative (k = 0, 1) of the solution at t inside the last step.
   virtual void dense(double t, int k, Vector& out) = 0;
   /// Which root functions crossed at the last root (+1 rising, -1 falling, 0 none).
@@ -53,6 +79,9 @@ class Stepper {
   virtual bool exact_motion(double /*t*/, int /*i*/, double* /*out*/) const { return false; }
   /// The same of the combination g' q of the second-order DOFs.
   virtual bool exact_motion_of(double /*t*/, const Vector& /*g*/, double* /*out*/) const { return false; }
+  /// DOF i's (g null) or the combination g' q's motion over the last step [t0, t1] as a
+  /// series (MotionSeries); false where the stepper has none.
+  virtual bool exact_series(double /*t0*/, double /*t1*/, int /*i*/, const Vector* /*g*/, MotionSeries& /*out*/) { return false; }
 };
 
 }  // namespace dropgrid
