@@ -11,6 +11,9 @@
 #include "core/error.hpp"
 #include "core/ode/damped_mode.hpp"
 #include "core/ode/piece_propagator.hpp"
+#include "core/structure/dense_condensation.hpp"
+#include "core/structure/structural_system.hpp"
+#include "tests/model_builders.hpp"
 
 namespace dropgrid {
 namespace {
@@ -200,6 +203,40 @@ TEST(PiecePropagator, TwoRigidModesOneHeldByADashpot) {
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(3, 3);
   c << 30, -30, 0, -30, 30, 0, 0, 0, 0;
   expect_matches_exponential(ch, c, false);
+}
+
+TEST(PiecePropagator, FreeFreeBeamVibratesAtTheEulerBernoulliFrequency) {
+  // A free-free uniform beam, 60 members of 1 in with EI = 1e6 lb in² and 0.001 lb s²/in at
+  // each node (half at the ends), started at rest in the first Euler-Bernoulli free-free mode
+  // shape: its motion is q0 cos(w1 t) with w1 = (4.7300408)² sqrt(EI / (mu L^4)) (mu the mass
+  // per length). Measured as the projection q(t)' M q0 / q0' M q0 against cos(w1 t) over one
+  // period: the lumped discretization moves w1 by ~(beta h)²/... ~1e-4 and the shape's other
+  // modes are ~1e-3 of it; 5e-3 allows both.
+  const int n = 60;
+  const double L = n * 1.0, EI = 1e6, m = 0.001, mu = m / 1.0;
+  const Model model = testing::line_model(n, 1.0, EI, 0, m, true);
+  StructuralSystem system(model);
+  const Eigen::MatrixXd k = dense_condensed_stiffness(system.condensed().blocks());
+  const Vector mass = system.condensed_mass();
+  ASSERT_EQ(mass.size(), n + 1);  // the w of every node; the rotations are condensed
+  const double bl = 4.730040744862704, b = bl / L;
+  const double sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
+  Vector q0(n + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double x = i * 1.0;
+    q0(i) = 1e-3 * (std::cosh(b * x) + std::cos(b * x) - sigma * (std::sinh(b * x) + std::sin(b * x)));
+  }
+  const Vector v0 = Vector::Zero(n + 1), f = Vector::Zero(n + 1);
+  const PiecePropagator piece(mass, Eigen::MatrixXd::Zero(n + 1, n + 1), k);
+  const PiecePropagator::Trajectory tr(piece, q0.data(), v0.data(), f);
+  const double w1 = bl * bl * std::sqrt(EI / (mu * L * L * L * L));
+  const double norm = q0.dot(mass.cwiseProduct(q0));
+  Vector q(n + 1), v(n + 1);
+  for (int i = 1; i <= 16; ++i) {
+    const double t = i * (2 * M_PI / w1) / 16;
+    tr.at(t, q.data(), v.data());
+    EXPECT_NEAR(q.dot(mass.cwiseProduct(q0)) / norm, std::cos(w1 * t), 5e-3) << "t = " << t;
+  }
 }
 
 }  // namespace

@@ -198,14 +198,17 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
     if (g_[k] < 0 && g[k] >= 0) crossed.push_back(k);
   // The first crossing of them; another function may have crossed before it (the largest of
   // a set crosses where its first member does, but only the set is watched): then the first
-  // of those, until none crossed earlier.
+  // crossing of the set with those added, until none crossed earlier (the set only grows, so
+  // this ends; roots at one instant, as of symmetric pads, are found together).
   while (!crossed.empty()) {
     t1 = locate(t0, t1, crossed, y, g);
-    std::vector<std::size_t> earlier;
+    bool more = false;
     for (std::size_t k = 0; k < g.size(); ++k)
-      if (g_[k] < 0 && g[k] >= 0 && std::find(crossed.begin(), crossed.end(), k) == crossed.end()) earlier.push_back(k);
-    if (earlier.empty()) break;
-    crossed = earlier;
+      if (g_[k] < 0 && g[k] >= 0 && std::find(crossed.begin(), crossed.end(), k) == crossed.end()) {
+        crossed.push_back(k);
+        more = true;
+      }
+    if (!more) break;
   }
   // Grazes before the step's end (or its first root): the step ends at the first of them.
   std::vector<std::size_t> grazed;
@@ -222,7 +225,13 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
     std::fill(found_.begin(), found_.end(), 0);
     return t1 >= t_stop_ ? StepResult::stop : StepResult::step;
   }
-  for (std::size_t k = 0; k < g.size(); ++k) found_[k] = g_[k] < 0 && g[k] >= 0 ? 1 : 0;
+  // Roots at one instant (symmetric pads) cross within round-off of each other: those that
+  // cross within 1e-9 of a step after the first are found with it, at its state.
+  const double dt = std::max(64 * std::numeric_limits<double>::epsilon() * std::abs(t1), 1e-9 * std::min(h_, t1 - t0 + h_));
+  std::vector<double> just_after(g.size());
+  state_at(t1 + dt, scratch_);
+  system_.roots(t1 + dt, scratch_.data(), just_after.data());
+  for (std::size_t k = 0; k < g.size(); ++k) found_[k] = g_[k] < 0 && (g[k] >= 0 || just_after[k] >= 0) ? 1 : 0;
   g_ = g;
   t_ = t = t1;
   return StepResult::root;
