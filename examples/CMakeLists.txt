@@ -26,8 +26,35 @@ function(dropgrid_example name model)
   set_tests_properties(example.${name}.answer PROPERTIES LABELS example FIXTURES_REQUIRED example_${name})
 endfunction()
 
+# dropgrid_exact_example(NAME MODEL): the same example with integrator exact, against the same
+# answer (another method at rtol 1e-11: exact is the more accurate of the two, so the answer's
+# tolerances for the example's own integrator hold; its balance is round-off, below 1e-12).
+function(dropgrid_exact_example name model)
+  get_filename_component(stem ${model} NAME_WE)
+  get_filename_component(dir ${model} DIRECTORY)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.exact)
+  add_test(NAME example.${name}.exact.model
+           COMMAND ${CMAKE_COMMAND} -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/${model} -DINTEGRATOR=exact
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.exact.yaml -P ${PROJECT_SOURCE_DIR}/tests/examples/with_integrator.cmake)
+  add_test(NAME example.${name}.exact
+           COMMAND dropgrid run ${CMAKE_CURRENT_BINARY_DIR}/${name}.exact.yaml --out ${out})
+  add_test(NAME example.${name}.exact.answer
+           COMMAND ${DROPGRID_PYTHON3} ${compare} ${out}/summary.json ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${stem}.answer.json
+                   --skip integrator --skip "model.*")
+  set_tests_properties(example.${name}.exact.model PROPERTIES LABELS example FIXTURES_SETUP example_${name}_exact_model)
+  set_tests_properties(example.${name}.exact PROPERTIES LABELS example FIXTURES_REQUIRED example_${name}_exact_model
+    FIXTURES_SETUP example_${name}_exact PASS_REGULAR_EXPRESSION "energy balance error [0-9.]+e-(1[3-9])")
+  set_tests_properties(example.${name}.exact.answer PROPERTIES LABELS example FIXTURES_REQUIRED example_${name}_exact)
+endfunction()
+
 dropgrid_example(platform.drop platform/platform.yaml)
 dropgrid_example(m37.m37 m37/m37.yaml)
 dropgrid_example(m37.m37_with_m7 m37/m37_with_m7.yaml)
 dropgrid_example(truck truck/truck.yaml)
 dropgrid_example(airdrop_platform airdrop_platform/platform_truck.yaml)
+
+dropgrid_exact_example(platform.drop platform/platform.yaml)
+dropgrid_exact_example(m37.m37 m37/m37.yaml)
+dropgrid_exact_example(m37.m37_with_m7 m37/m37_with_m7.yaml)
+dropgrid_exact_example(truck truck/truck.yaml)
+dropgrid_exact_example(airdrop_platform airdrop_platform/platform_truck.yaml)

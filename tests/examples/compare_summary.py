@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compares a run's summary.json with a committed answer file, field by field (numdiff-style).
 
-  compare_summary.py SUMMARY.json ANSWER.json
+  compare_summary.py SUMMARY.json ANSWER.json [--skip GLOB ...]
 
 The answer file holds
   "source":     where its values come from;
@@ -12,6 +12,8 @@ The answer file holds
                   "max":            actual <= max (the expected value is not used)
                   "skip": true      not compared
                 Strings, booleans and null compare exactly; lists must have the same length.
+--skip GLOB adds a rule {"path": GLOB, "skip": true} before the answer's own (a run of the
+example by another integrator: "integrator" and "model.*" name that run, not the results).
 Prints every difference and exits 1 if there is one.
 """
 import fnmatch
@@ -64,19 +66,27 @@ def compare(actual, expected, path, rules, problems):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    skips = []
+    while "--skip" in args:
+        i = args.index("--skip")
+        if i + 1 >= len(args):
+            sys.exit(__doc__)
+        skips.append({"path": args[i + 1], "skip": True})
+        del args[i:i + 2]
+    if len(args) != 2:
         sys.exit(__doc__)
-    with open(sys.argv[1]) as f:
+    with open(args[0]) as f:
         actual = json.load(f)
-    with open(sys.argv[2]) as f:
+    with open(args[1]) as f:
         answer = json.load(f)
     problems = []
-    compare(actual, answer["expected"], "", answer["tolerances"], problems)
+    compare(actual, answer["expected"], "", skips + answer["tolerances"], problems)
     for p in problems:
-        print(f"{sys.argv[1]}: {p}")
+        print(f"{args[0]}: {p}")
     if problems:
         sys.exit(1)
-    print(f"{sys.argv[1]}: matches {sys.argv[2]}")
+    print(f"{args[0]}: matches {args[1]}")
 
 
 if __name__ == "__main__":
