@@ -311,6 +311,17 @@ TEST(Properties, Seed7LineFollowedUntilSeparation) {
 //        work across a jump is now its law's integral on the quasi-static path (the pads whose
 //        law stepped take the rest of the contract's total).
 TEST(Properties, Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).empty()); }
+// Seeds that exact (issue 16) failed on its way, each now a regression of it:
+//   1869 a pad that had just come into contact had its separation function at +7e-16: never
+//        below zero, its separation 17 ms later was missed (exact's pad pulled); root functions
+//        at round-off at a restart are judged just after it.
+//   606  a pad that had just separated, contact function -2e-16: the root search's first trial
+//        lay within the round-off and it recontacted at once (state twice within 1e-9 s).
+//   823  a reload crossed before the root that ended its step, and was applied late, at that
+//        root (max crush 3e-5 off); the first of every crossing is found.
+TEST(Properties, Seed1869RootAtRoundOffAfterContact) { EXPECT_TRUE(check_seed(1869).empty()); }
+TEST(Properties, Seed606RootAtRoundOffAfterSeparation) { EXPECT_TRUE(check_seed(606).empty()); }
+TEST(Properties, Seed823EarlierCrossingInsideTheStep) { EXPECT_TRUE(check_seed(823).empty()); }
 // Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 13 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
 //        dissipation of the motion, about fivefold less per decade of rtol): 852, 1495, 1896,
