@@ -271,12 +271,11 @@ class DropRun {
         track_.exact_peaks_in_step(t_prev, t_, [&](int eq, const Vector* g, MotionSeries& w) { integ.exact_series(t_prev, t_, eq, g, w); });
         // Member forces are sampled, kMemberSamples times a step (64 a period of the fastest
         // mode: a peak is missed by at most 1 - cos(pi / 64) = 0.12 % of it).
-        for (int j = 1; j < kMemberSamples; ++j) {
-          const double t = t_prev + (t_ - t_prev) * j / kMemberSamples;
-          integ.dense(t, 0, ys_);
-          integ.dense(t, 1, yds_);
-          track_.sample(ys_.data(), yds_.data(), nullptr);
-        }
+        if (!problem_.system().model().members.empty())
+          for (int j = 1; j < kMemberSamples; ++j) {
+            integ.dense(t_prev + (t_ - t_prev) * j / kMemberSamples, 0, ys_);
+            track_.sample_member_peaks(ys_.data());
+          }
       } else {
         const double tm = 0.5 * (t_prev + t_);
         integ.dense(tm, 0, ys_);

@@ -41,7 +41,7 @@ void RunTracker::sample(const double* y, const double* ydot, std::vector<double>
   const Kinematics& k = p_.kinematics(y, ydot);
   sample_nodes(k, row);
   sample_pads(k, row);
-  sample_members(k);
+  sample_members(k.u, true);
   last_u_ = k.u;
 }
 
@@ -73,17 +73,27 @@ void RunTracker::sample_pads(const Kinematics& k, std::vector<double>* row) {
   }
 }
 
-void RunTracker::sample_members(const Kinematics& k) {
+void RunTracker::sample_member_peaks(const double* y) {
+  const int n1 = p_.n1();
+  const double* states[1] = {y};
+  p_.massless_displacements(states, 1, q2_steps_);
+  member_u_.resize(n1 + q2_steps_.rows());
+  member_u_.head(n1) = Eigen::Map<const Vector>(y, n1);
+  member_u_.tail(q2_steps_.rows()) = q2_steps_.col(0);
+  sample_members(member_u_, false);
+}
+
+void RunTracker::sample_members(const Vector& u, bool store) {
   ElementVector ue(6);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const GridMember& m = *member_elements_[i];
     const auto dofs = m.dofs();
     for (int j = 0; j < 6; ++j) {
       const int eq = dofs_.index(dofs[j].node, dofs[j].dof);
-      ue(j) = eq >= 0 ? k.u(eq) : 0.0;
+      ue(j) = eq >= 0 ? u(eq) : 0.0;
     }
     const MemberEndForces f = m.end_forces(ue);
-    end_forces_[i] = f;
+    if (store) end_forces_[i] = f;
     members_[i].max_moment = std::max(members_[i].max_moment, f.max_abs_moment());
     members_[i].max_torque = std::max(members_[i].max_torque, f.max_abs_torque());
   }

@@ -64,6 +64,8 @@ class RunTracker {
   /// then by regula falsi), so the peaks of every output node and the largest crush of every
   /// pad are those of the solution itself.
   void exact_peaks_in_step(double t0, double t1, const std::function<void(int, const Vector*, MotionSeries&)>& series);
+  /// The member forces' peaks at the state y (its displacements only; nothing else sampled).
+  void sample_member_peaks(const double* y);
   void on_event(const PadEvent& e);
   /// After every restart of the integrator: the pieces of the pad laws may have changed.
   void on_restart() { massless_rows_.clear(); }
@@ -80,7 +82,8 @@ class RunTracker {
   void peak(NodePeaks& n, double w, double a);
   void sample_nodes(const Kinematics& k, std::vector<double>* row);
   void sample_pads(const Kinematics& k, std::vector<double>* row);
-  void sample_members(const Kinematics& k);
+  // The members' peaks at displacements u; with store, their end forces are kept (snapshots).
+  void sample_members(const Vector& u, bool store);
 
   DropProblem& p_;
   Eigen::MatrixXd q2_steps_;  // massless displacements at a step's start, middle and end
@@ -91,6 +94,7 @@ class RunTracker {
   std::vector<PadSummary> pads_;
   std::vector<MemberPeaks> members_;
   Vector last_u_;
+  Vector member_u_;  // scratch of sample_member_peaks
   std::vector<MemberEndForces> end_forces_;    // at the last sample
   std::vector<double> pad_force_, pad_crush_;  // at the last history row
   bool started_ = false;

@@ -37,9 +37,9 @@ class ExactIntegrator final : public Stepper {
  public:
   /// The largest model solved exactly, in massed DOFs. A propagator costs O(n³) per
   /// combination of pad stiffnesses and every look O(n²): measured (bench_drop BM_GridExact,
-  /// 20 ms drops of grids on report pads, one propagator), exact is 3 to 5 times faster than
-  /// bdf and erk at 100 massed DOFs, even at 400 and 2 to 4 times slower at 900; at 1000 a
-  /// propagator takes about a second. Above, the SUNDIALS methods are the tool.
+  /// 20 ms drops of grids on report pads, one propagator), exact takes 0.024 s at 100 massed
+  /// DOFs against 0.034 (erk) and 0.059 (bdf), 0.30 at 400 against 0.16 and 0.32, 1.65 at 900
+  /// against 0.22 and 0.50. Above, the SUNDIALS methods are the tool.
   static constexpr int kMaxDofs = 1000;
   /// Looks at the root functions per period of the fastest rate. Measured on random seeds
   /// 1-3000: with 4, two grazes were missed (seeds 1252 and 1824), with 8 none; M37 takes 179
