@@ -332,6 +332,87 @@ TEST(Exact, DampedM37ClosesItsBalanceToRoundOffAndAgreesWithBdf) {
   }
 }
 
+// exact's peaks are the extrema of its solution, located on each step's series (w where v is
+// zero, a where the jerk is, member moments where their derivatives are). The peaks of a run
+// with the model's rows (every 1e-4 s: 8 steps a row, so its samples alone would miss them) are
+// checked against the solution itself at 200,000 instants (a second run's rows every 2e-7 s,
+// each from the closed form of the piece, with the member end forces from those
+// displacements): no row passes a peak (1e-12 of it: round-off), and every peak is met by the
+// rows. Where a peak is a turn of the motion the
+// nearest row misses it by (omega dt / 2)² / 2 ~ 1.2e-7 of the fastest mode's amplitude (M5's
+// 700 Hz): 1e-6 of the peak. Where it is the value at an event (a jump of the acceleration) the
+// nearest row lies up to dt from it, so by up to the change between that row and its
+// neighbours. With damping the modes are coupled (the first-order path).
+void expect_peaks_are_the_solutions_extrema(Model& m) {
+  m.analysis.integrator = Integrator::exact;
+  m.analysis.t_end = 0.04;
+  m.analysis.output_interval = 1e-4;
+  const DropResult r = [&] {
+    StructuralSystem s(m);
+    DropProblem p(s);
+    return simulate(p, {});
+  }();
+  ASSERT_TRUE(r.complete) << r.failure;
+  m.analysis.output_interval = 2e-7;
+  StructuralSystem s(m);
+  DropProblem p(s);
+  const std::size_t nn = m.output_nodes.size(), nm = m.members.size();
+  std::vector<std::vector<double>> series(2 * nn + 2 * nm);  // w, a of each node; moment, torque of each member
+  DropObserver obs;
+  obs.row = [&](double, const std::vector<double>& row) {
+    for (std::size_t i = 0; i < nn; ++i) {
+      series[2 * i].push_back(row[3 * i]);
+      series[2 * i + 1].push_back(row[3 * i + 2] / m.gravity);
+    }
+  };
+  obs.snapshot = [&](const Snapshot& snap) {
+    for (std::size_t i = 0; i < nm; ++i) {
+      series[2 * nn + 2 * i].push_back(snap.members[i].max_abs_moment());
+      series[2 * nn + 2 * i + 1].push_back(snap.members[i].max_abs_torque());
+    }
+  };
+  const DropResult fine = simulate(p, obs);
+  ASSERT_TRUE(fine.complete) << fine.failure;
+  // The rows' extreme (largest, or smallest with sign -1) and its change to its neighbours.
+  auto expect_extremum = [](double peak, const std::vector<double>& x, int sign, const std::string& what) {
+    ASSERT_GE(x.size(), 3U);
+    std::size_t k = 0;
+    for (std::size_t j = 1; j < x.size(); ++j)
+      if (sign * x[j] > sign * x[k]) k = j;
+    const double change = std::max(k > 0 ? std::abs(x[k] - x[k - 1]) : 0.0, k + 1 < x.size() ? std::abs(x[k + 1] - x[k]) : 0.0);
+    const double scale = std::max(std::abs(peak), 1e-30);
+    EXPECT_LE(sign * x[k], sign * peak + 1e-12 * scale) << what << ": a row passes the peak";
+    EXPECT_NEAR(x[k], peak, 1e-6 * scale + change) << what;
+  };
+  for (std::size_t i = 0; i < nn; ++i) {
+    const std::string id = "node " + std::to_string(r.nodes[i].node_id);
+    expect_extremum(r.nodes[i].min_w, series[2 * i], -1, id + " min_w");
+    expect_extremum(r.nodes[i].max_w, series[2 * i], 1, id + " max_w");
+    expect_extremum(r.nodes[i].min_accel_g, series[2 * i + 1], -1, id + " min_accel_g");
+    expect_extremum(r.nodes[i].peak_accel_g, series[2 * i + 1], 1, id + " peak_accel_g");
+  }
+  for (std::size_t i = 0; i < nm; ++i) {
+    const std::string id = "member " + std::to_string(r.members[i].a_id) + "-" + std::to_string(r.members[i].b_id);
+    expect_extremum(r.members[i].max_moment, series[2 * nn + 2 * i], 1, id + " moment");
+    expect_extremum(r.members[i].max_torque, series[2 * nn + 2 * i + 1], 1, id + " torque");
+  }
+}
+
+TEST(Exact, PeaksAreTheExtremaOfTheSolution) {
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  expect_peaks_are_the_solutions_extrema(l.model);
+}
+
+TEST(Exact, PeaksAreTheExtremaOfTheSolutionWithCoupledDamping) {
+  LoadedModel l = read_model_file(std::string(DROPGRID_SOURCE_DIR) + "/examples/m37/m37.yaml");
+  Model& m = l.model;
+  const double w1 = 2 * M_PI * 20, w2 = 2 * M_PI * 400, zeta = 0.02;  // as run_damped_m37
+  m.damping.alpha = 2 * zeta * w1 * w2 / (w1 + w2);
+  m.damping.beta = 2 * zeta / (w1 + w2);
+  m.dampers.push_back({m.node_index(1), m.node_index(13), 2.0});
+  expect_peaks_are_the_solutions_extrema(m);
+}
+
 
 // The integrators the piecewise closed forms are run with: bdf at the texts' rtol 1e-10 (events
 // to 1e-8 s), and exact, whose events are roots of the exact solution to a few ulps (1e-12 s:

@@ -269,13 +269,6 @@ class DropRun {
       MotionSeries probe;
       if (integ.exact_series(t_prev, t_, 0, nullptr, probe)) {
         track_.exact_peaks_in_step(t_prev, t_, [&](int eq, const Vector* g, MotionSeries& w) { integ.exact_series(t_prev, t_, eq, g, w); });
-        // Member forces are sampled, kMemberSamples times a step (64 a period of the fastest
-        // mode: a peak is missed by at most 1 - cos(pi / 64) = 0.12 % of it).
-        if (!problem_.system().model().members.empty())
-          for (int j = 1; j < kMemberSamples; ++j) {
-            integ.dense(t_prev + (t_ - t_prev) * j / kMemberSamples, 0, ys_);
-            track_.sample_member_peaks(ys_.data());
-          }
       } else {
         const double tm = 0.5 * (t_prev + t_);
         integ.dense(tm, 0, ys_);
@@ -342,8 +335,6 @@ class DropRun {
     result_.pads = pads;
     result_.members = track_.members();
   }
-
-  static constexpr int kMemberSamples = 8;  // exact: samples of the member forces a step
 
   DropProblem& problem_;
   const DropObserver& observer_;

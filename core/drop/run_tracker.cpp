@@ -29,6 +29,24 @@ RunTracker::RunTracker(DropProblem& problem)
   const ElementList& els = p_.system().elements();
   for (std::size_t i = 0; i < model_.members.size(); ++i) member_elements_.push_back(static_cast<const GridMember*>(els[i].get()));
   end_forces_.resize(members_.size());
+  // Each member's end moments and torque as rows over its end displacements (end_forces is
+  // linear: its response to each unit displacement is a column).
+  for (const GridMember* m : member_elements_) {
+    MemberMap map;
+    const auto dofs = m->dofs();
+    for (int j = 0; j < 6; ++j) {
+      map.eq[static_cast<std::size_t>(j)] = dofs_.index(dofs[static_cast<std::size_t>(j)].node, dofs[static_cast<std::size_t>(j)].dof);
+      ElementVector unit = ElementVector::Zero(6);
+      unit(j) = 1;
+      const MemberEndForces f = m->end_forces(unit);
+      map.s(0, j) = f.moment_a;
+      map.s(1, j) = f.moment_b;
+      map.s(2, j) = f.torque_a;
+    }
+    member_maps_.push_back(map);
+  }
+  step_series_.resize(static_cast<std::size_t>(dofs_.n_active()));
+  series_stamp_.assign(step_series_.size(), 0);
   pad_force_.assign(pads_.size(), 0.0);
   pad_crush_.assign(pads_.size(), 0.0);
 }
@@ -71,16 +89,6 @@ void RunTracker::sample_pads(const Kinematics& k, std::vector<double>* row) {
       row->push_back(crush);
     }
   }
-}
-
-void RunTracker::sample_member_peaks(const double* y) {
-  const int n1 = p_.n1();
-  const double* states[1] = {y};
-  p_.massless_displacements(states, 1, q2_steps_);
-  member_u_.resize(n1 + q2_steps_.rows());
-  member_u_.head(n1) = Eigen::Map<const Vector>(y, n1);
-  member_u_.tail(q2_steps_.rows()) = q2_steps_.col(0);
-  sample_members(member_u_, false);
 }
 
 void RunTracker::sample_members(const Vector& u, bool store) {
@@ -134,92 +142,140 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
   }
 }
 
+namespace {
+
+// Where derivative k (1 or 3) of series x changes sign inside [a, b], whose ends have the
+// opposite signs fa, fb of it: regula falsi (Illinois) to tol; s gets x's motion there.
+void sign_change(const MotionSeries& x, int k, double a, double fa, double b, double fb, double tol, double* s) {
+  int side = 0;
+  for (int iter = 0; iter < 100 && b - a > tol; ++iter) {
+    double t = b - fb * (b - a) / (fb - fa);
+    if (!(t > a && t < b)) t = 0.5 * (a + b);
+    x.at(t, s);
+    if ((s[k] > 0) == (fb > 0)) {
+      b = t;
+      fb = s[k];
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = t;
+      fa = s[k];
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    }
+  }
+  x.at(0.5 * (a + b), s);
+}
+
+// Calls at(s) with x's motion at every zero of its derivative k inside [t0, t1] (looked for
+// between the ends and the middle: a step is at most an eighth of the fastest period).
+template <class At>
+void each_turn(const MotionSeries& x, int k, double t0, double t1, double tol, At at) {
+  const double times[3] = {t0, 0.5 * (t0 + t1), t1};
+  double ends[3][4], s[4];
+  for (int h = 0; h < 3; ++h) x.at(times[h], ends[h]);
+  for (int h = 0; h < 2; ++h) {
+    const double fa = ends[h][k], fb = ends[h + 1][k];
+    if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
+    sign_change(x, k, times[h], fa, times[h + 1], fb, tol, s);
+    at(s);
+  }
+}
+
+}  // namespace
+
+const MotionSeries& RunTracker::step_series(int eq, const std::function<void(int, const Vector*, MotionSeries&)>& series) {
+  const auto e = static_cast<std::size_t>(eq);
+  if (series_stamp_[e] == stamp_) return step_series_[e];
+  series_stamp_[e] = stamp_;
+  MotionSeries& w = step_series_[e];
+  const int n1 = p_.n1();
+  if (eq < n1) {
+    series(eq, nullptr, w);
+    return w;
+  }
+  auto it = massless_rows_.find(eq);
+  if (it == massless_rows_.end()) {
+    it = massless_rows_.emplace(eq, std::pair<Vector, double>()).first;
+    p_.massless_row(eq - n1, it->second.first, it->second.second);
+  }
+  series(-1, &it->second.first, w);
+  w.c[0] += it->second.second;
+  return w;
+}
+
 void RunTracker::exact_peaks_in_step(double t0, double t1,
                                      const std::function<void(int, const Vector*, MotionSeries&)>& series) {
-  const int n1 = p_.n1();
-  const double tm = 0.5 * (t0 + t1);
+  ++stamp_;
+  const double r = 0.5 * (t1 - t0);
   // An extremum's value is flat in time: located to 1e-7 of the step (an eighth of a period at
   // most), it is off by ~(omega 1e-7 h)² / 2 < 1e-15 of the motion.
   const double tol = 1e-7 * (t1 - t0);
-  // A DOF's w, v, a and jerk at t from its series over the step: massed DOF eq itself,
-  // massless DOF e2 as c + g' q.
-  struct Target {
-    int eq;
-    MotionSeries w;
+  // Only where a value could pass its running peak inside the step (its series' bounds) are its
+  // turning points looked for: after the first peaks, most steps look for none.
+  auto may_turn = [&](const MotionSeries& x, int k) {  // derivative k + 1 may change sign
+    double middle, spread;
+    x.bounds(k + 1, r, middle, spread);
+    return !(std::abs(middle) > spread);
   };
-  auto at = [&](const Target& x, double t, double* s) { x.w.at(t, s); };
-  // The state where component k (1: v, 3: jerk) crosses zero inside [a, b], whose ends have
-  // opposite signs fa, fb of it (Illinois).
-  auto crossing = [&](const Target& x, int k, double a, double fa, double b, double fb, double* s) {
-    int side = 0;
-    for (int iter = 0; iter < 100 && b - a > tol; ++iter) {
-      double t = b - fb * (b - a) / (fb - fa);
-      if (!(t > a && t < b)) t = 0.5 * (a + b);
-      at(x, t, s);
-      if ((s[k] > 0) == (fb > 0)) {
-        b = t;
-        fb = s[k];
-        if (side == -1) fa *= 0.5;
-        side = -1;
-      } else {
-        a = t;
-        fa = s[k];
-        if (side == 1) fb *= 0.5;
-        side = 1;
-      }
-    }
-    at(x, 0.5 * (a + b), s);
+  auto could_pass = [&](const MotionSeries& x, int k, double lo, double hi) {
+    double middle, spread;
+    x.bounds(k, r, middle, spread);
+    return (middle - spread < lo || middle + spread > hi) && may_turn(x, k);
   };
-  auto each_pad_on = [&](int eq, double w) {
-    for (std::size_t i = 0; i < pads_.size(); ++i)
-      if (p_.pad_equation(static_cast<int>(i)) == eq) pads_[i].max_crush = std::max(pads_[i].max_crush, p_.pads()[i].crush(w));
-  };
-  // Extrema of a DOF: of w where v (k = 1) crosses zero, of a where the jerk (k = 3) does.
-  auto extrema = [&](const Target& x, NodePeaks* node) {
-    double s0[4], sm[4], s1[4], s[4];
-    at(x, t0, s0);
-    at(x, tm, sm);
-    at(x, t1, s1);
-    const double* ends[3] = {s0, sm, s1};
-    const double times[3] = {t0, tm, t1};
-    for (int k : {1, 3}) {
-      if (k == 3 && !node) continue;
-      for (int h = 0; h < 2; ++h) {
-        const double fa = ends[h][k], fb = ends[h + 1][k];
-        if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
-        crossing(x, k, times[h], fa, times[h + 1], fb, s);
-        if (node) peak(*node, s[0], s[2]);
-        if (k == 1) each_pad_on(x.eq, s[0]);
-      }
+  std::vector<char> done(static_cast<std::size_t>(dofs_.n_active()), 0);
+  auto pads_on = [&](int eq, const MotionSeries& x) {
+    double middle, spread;
+    x.bounds(0, r, middle, spread);
+    for (std::size_t i = 0; i < pads_.size(); ++i) {
+      if (p_.pad_equation(static_cast<int>(i)) != eq) continue;
+      const CushionPad& pad = p_.pads()[i];
+      // The crush does not grow with w: its largest is at w's smallest.
+      if (!(pad.crush(middle - spread) > pads_[i].max_crush) || !may_turn(x, 0)) continue;
+      each_turn(x, 1, t0, t1, tol, [&](const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); });
     }
   };
-  auto target = [&](int eq) {
-    Target x{eq, {}};
-    if (eq < n1) {
-      series(eq, nullptr, x.w);
-    } else {
-      auto it = massless_rows_.find(eq);
-      if (it == massless_rows_.end()) {
-        it = massless_rows_.emplace(eq, std::pair<Vector, double>()).first;
-        p_.massless_row(eq - n1, it->second.first, it->second.second);
-      }
-      series(-1, &it->second.first, x.w);
-      x.w.c[0] += it->second.second;
-    }
-    return x;
-  };
-  std::vector<char> done(static_cast<std::size_t>(p_.system().dofs().n_active()), 0);
+  // Output nodes: w's extrema where v is zero, a's where the jerk is.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
     if (eq < 0) continue;
-    extrema(target(eq), &nodes_[i]);
+    NodePeaks& node = nodes_[i];
+    const MotionSeries& x = step_series(eq, series);
+    const double g = model_.gravity > 0 ? model_.gravity : 1.0;
+    if (could_pass(x, 0, node.min_w, node.max_w))
+      each_turn(x, 1, t0, t1, tol, [&](const double* s) { peak(node, s[0], s[2]); });
+    if (could_pass(x, 2, node.min_accel_g * g, node.peak_accel_g * g))
+      each_turn(x, 3, t0, t1, tol, [&](const double* s) { peak(node, s[0], s[2]); });
+    pads_on(eq, x);
     done[static_cast<std::size_t>(eq)] = 1;
   }
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const int eq = p_.pad_equation(static_cast<int>(i));
     if (done[static_cast<std::size_t>(eq)]) continue;
-    extrema(target(eq), nullptr);
+    pads_on(eq, step_series(eq, series));
     done[static_cast<std::size_t>(eq)] = 1;
+  }
+  // Members: their end moments and torque are linear in the end displacements, so each is a
+  // series too, and its extrema are where its own derivative is zero.
+  MotionSeries f;
+  f.tm = 0.5 * (t0 + t1);
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const MemberMap& map = member_maps_[i];
+    for (int row = 0; row < 3; ++row) {
+      double& peak_value = row < 2 ? members_[i].max_moment : members_[i].max_torque;
+      f.c.clear();
+      bool any = false;
+      for (int j = 0; j < 6; ++j) {
+        const double a = map.s(row, j);
+        if (map.eq[static_cast<std::size_t>(j)] < 0 || a == 0) continue;
+        const MotionSeries& x = step_series(map.eq[static_cast<std::size_t>(j)], series);
+        if (f.c.size() < x.c.size()) f.c.resize(x.c.size(), 0.0);
+        for (std::size_t k = 0; k < x.c.size(); ++k) f.c[k] += a * x.c[k];
+        any = true;
+      }
+      if (!any || !could_pass(f, 0, -peak_value, peak_value)) continue;
+      each_turn(f, 1, t0, t1, tol, [&](const double* s) { peak_value = std::max(peak_value, std::abs(s[0])); });
+    }
   }
 }
 

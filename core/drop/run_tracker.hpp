@@ -4,6 +4,7 @@
 // whole structure for field output.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -61,11 +62,11 @@ class RunTracker {
   /// DOF eq's motion over the step [t0, t1] as a series, series(-1, &g, w) that of the
   /// combination g' q (massless DOFs are c + g' q, DropProblem::massless_row). The extrema of
   /// w and of a are located where v and the jerk change sign (at the step's ends and middle,
-  /// then by regula falsi), so the peaks of every output node and the largest crush of every
-  /// pad are those of the solution itself.
+  /// then by regula falsi), and those of the members' end moments and torques where their own
+  /// derivatives do, so the peaks of every output node, the largest crush of every pad and the
+  /// members' largest moments are those of the solution itself. Only values that could pass
+  /// their running peak inside the step (by their series' bounds) are searched.
   void exact_peaks_in_step(double t0, double t1, const std::function<void(int, const Vector*, MotionSeries&)>& series);
-  /// The member forces' peaks at the state y (its displacements only; nothing else sampled).
-  void sample_member_peaks(const double* y);
   void on_event(const PadEvent& e);
   /// After every restart of the integrator: the pieces of the pad laws may have changed.
   void on_restart() { massless_rows_.clear(); }
@@ -94,7 +95,19 @@ class RunTracker {
   std::vector<PadSummary> pads_;
   std::vector<MemberPeaks> members_;
   Vector last_u_;
-  Vector member_u_;  // scratch of sample_member_peaks
+  // A member's end moments (a, b) and torque (a) as rows over its six end DOFs (eq: the
+  // active DOF of each, -1 where fixed).
+  struct MemberMap {
+    std::array<int, 6> eq{};
+    Eigen::Matrix<double, 3, 6> s;
+  };
+  std::vector<MemberMap> member_maps_;
+  // exact_peaks_in_step: each DOF's series over the current step, made when first asked for
+  // (valid where series_stamp_ is stamp_).
+  const MotionSeries& step_series(int eq, const std::function<void(int, const Vector*, MotionSeries&)>& series);
+  std::vector<MotionSeries> step_series_;
+  std::vector<long> series_stamp_;
+  long stamp_ = 0;
   std::vector<MemberEndForces> end_forces_;    // at the last sample
   std::vector<double> pad_force_, pad_crush_;  // at the last history row
   bool started_ = false;

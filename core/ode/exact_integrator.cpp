@@ -32,7 +32,7 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   trajectory_ = PiecePropagator::Trajectory(*piece_, y.data(), y.data() + n_, system_.piece_force());
   t_piece_ = t;
   y_piece_ = y;
-  series_t_ = std::numeric_limits<double>::quiet_NaN();
+  series_t_ = end_t_ = std::numeric_limits<double>::quiet_NaN();
   t_ = t;
   const double w = piece_->highest_frequency();
   h_ = w > 0 ? 2 * M_PI / (kStepsPerPeriod * w) : options_.max_step > 0 ? options_.max_step : std::numeric_limits<double>::infinity();
@@ -52,6 +52,10 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
 }
 
 void ExactIntegrator::state_at(double t, Vector& y) const {
+  if (t == end_t_) {  // the drop run asks for the step's end again (its rows, peaks, restart)
+    y = end_y_;
+    return;
+  }
   y = y_piece_;
   double work = 0;
   trajectory_.at(t - t_piece_, y.data(), y.data() + n_, damped_ ? &work : nullptr);
@@ -70,17 +74,18 @@ bool ExactIntegrator::exact_series(double t0, double t1, int i, const Vector* g,
   const double tm = 0.5 * (t0 + t1);
   if (tm != series_t_ || piece_ != series_piece_) {
     trajectory_.derivatives(tm - t_piece_, kSeriesOrder, series_d_);
+    double factorial = 1;  // the Taylor coefficients: derivative j over j!
+    for (int j = 2; j <= kSeriesOrder; ++j) series_d_.col(j) /= (factorial *= j);
     series_t_ = tm;
     series_piece_ = piece_;
   }
-  const Vector row = g ? Vector(piece_->modes().transpose() * *g) : Vector(piece_->modes().row(i).transpose());
+  if (g)
+    series_row_.noalias() = piece_->modes().transpose() * *g;
+  else
+    series_row_ = piece_->modes().row(i).transpose();
   out.tm = tm;
   out.c.resize(kSeriesOrder + 1);
-  double factorial = 1;
-  for (int j = 0; j <= kSeriesOrder; ++j) {
-    if (j > 1) factorial *= j;
-    out.c[static_cast<std::size_t>(j)] = row.dot(series_d_.col(j)) / factorial;
-  }
+  Eigen::Map<Vector>(out.c.data(), kSeriesOrder + 1).noalias() = series_d_.transpose() * series_row_;
   return true;
 }
 
@@ -222,6 +227,8 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
   if (crossed.empty()) {
     t_ = t = t1;
     g_ = g;
+    end_t_ = t1;
+    end_y_ = y;
     std::fill(found_.begin(), found_.end(), 0);
     return t1 >= t_stop_ ? StepResult::stop : StepResult::step;
   }
@@ -234,6 +241,8 @@ StepResult ExactIntegrator::step(double& t, Vector& y) {
   for (std::size_t k = 0; k < g.size(); ++k) found_[k] = g_[k] < 0 && (g[k] >= 0 || just_after[k] >= 0) ? 1 : 0;
   g_ = g;
   t_ = t = t1;
+  end_t_ = t1;
+  end_y_ = y;
   return StepResult::root;
 }
 

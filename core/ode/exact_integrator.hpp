@@ -22,6 +22,7 @@
 // forces (a permanent set, a crush force), reuses the decomposition.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
@@ -58,14 +59,6 @@ class ExactIntegrator final : public Stepper {
   void set_stop_time(double t) override;
   double internal_time() const override { return t_; }
   IntegratorStats stats() const override { return stats_; }
-  bool exact_motion(double t, int i, double* out) const override {
-    trajectory_.motion(t - t_piece_, i, out);
-    return true;
-  }
-  bool exact_motion_of(double t, const Vector& g, double* out) const override {
-    trajectory_.motion_of(t - t_piece_, g, out);
-    return true;
-  }
   /// Terms of the series of exact_series: over an eighth of the fastest period (|lambda| s <=
   /// pi/8 from the middle) the remainder is below (pi/8)^25 / 25! ~ 1e-35 of the motion.
   static constexpr int kSeriesOrder = 24;
@@ -103,7 +96,10 @@ class ExactIntegrator final : public Stepper {
   std::vector<int> found_;
   IntegratorStats stats_;
   mutable Vector scratch_;
-  Eigen::MatrixXd series_d_;  // the modal derivatives at series_t_ (exact_series)
+  double end_t_ = std::numeric_limits<double>::quiet_NaN();  // the last step's end, and the state there
+  Vector end_y_;
+  Eigen::MatrixXd series_d_;  // the modal Taylor coefficients at series_t_ (exact_series)
+  Vector series_row_;
   double series_t_ = std::numeric_limits<double>::quiet_NaN();
   const PiecePropagator* series_piece_ = nullptr;
 };

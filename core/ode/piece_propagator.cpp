@@ -232,15 +232,6 @@ void PiecePropagator::Trajectory::motion(double tau, int i, double* out) const {
   out[3] = row.dot(d3_);
 }
 
-void PiecePropagator::Trajectory::motion_of(double tau, const Vector& g, double* out) const {
-  evaluate(tau);
-  const Vector r = piece_->phi_.transpose() * g;
-  out[0] = r.dot(eta_);
-  out[1] = r.dot(deta_);
-  out[2] = r.dot(d2_);
-  out[3] = r.dot(d3_);
-}
-
 void PiecePropagator::Trajectory::at(double tau, double* q, double* v, double* work) const {
   evaluate(tau);
   const int n = piece_->size();

@@ -62,8 +62,6 @@ class PiecePropagator {
     void at(double tau, double* q, double* v, double* work = nullptr) const;
     /// DOF i's displacement, velocity, acceleration and jerk at tau: out[0..3].
     void motion(double tau, int i, double* out) const;
-    /// The same of the combination g' q of the DOFs.
-    void motion_of(double tau, const Vector& g, double* out) const;
     /// The modal derivatives eta^(j)(tau), j = 0 .. order, as the columns of d (n x order+1),
     /// by the modal equations' recurrence eta^(j+2) = [j = 0] p - (Phi' C Phi) eta^(j+1) -
     /// k eta^(j).

@@ -8,6 +8,7 @@
 // (an event) the caller restarts the stepper with reinit().
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "core/linalg/sparse_types.hpp"
@@ -45,6 +46,23 @@ struct MotionSeries {
     out[2] = 2 * d2;
     out[3] = 6 * d3;
   }
+  /// Bounds of derivative k (0 .. 3) within r of the middle: its value there, k! c_k, and how
+  /// far it can move from it, the sum over j > k of j!/(j-k)! |c_j| r^(j-k).
+  void bounds(int k, double r, double& middle, double& spread) const {
+    auto falling = [k](double j) {  // j!/(j-k)!
+      double f = 1;
+      for (int i = 0; i < k; ++i) f *= j - i;
+      return f;
+    };
+    const auto ks = static_cast<std::size_t>(k);
+    middle = c.size() > ks ? falling(k) * c[ks] : 0.0;
+    spread = 0;
+    double power = 1;
+    for (std::size_t j = ks + 1; j < c.size(); ++j) {
+      power *= r;
+      spread += falling(static_cast<double>(j)) * std::abs(c[j]) * power;
+    }
+  }
 };
 
 class Stepper {
@@ -73,12 +91,6 @@ class Stepper {
   /// The end of the last step (after a root it may be ahead of the root).
   virtual double internal_time() const = 0;
   virtual IntegratorStats stats() const = 0;
-  /// Where the stepper knows the solution exactly: second-order DOF i's displacement, velocity,
-  /// acceleration and jerk at t inside the last step (out[0..3]), for peaks at the exact
-  /// extrema. Returns false (out untouched) where it does not.
-  virtual bool exact_motion(double /*t*/, int /*i*/, double* /*out*/) const { return false; }
-  /// The same of the combination g' q of the second-order DOFs.
-  virtual bool exact_motion_of(double /*t*/, const Vector& /*g*/, double* /*out*/) const { return false; }
   /// DOF i's (g null) or the combination g' q's motion over the last step [t0, t1] as a
   /// series (MotionSeries); false where the stepper has none.
   virtual bool exact_series(double /*t0*/, double /*t1*/, int /*i*/, const Vector* /*g*/, MotionSeries& /*out*/) { return false; }
