@@ -219,6 +219,26 @@ void DropProblem::roots(double /*t*/, const double* y, double* g) {
   }
 }
 
+void DropProblem::root_probes(Eigen::MatrixXd& g, Vector& c) {
+  const auto np = static_cast<Eigen::Index>(pads_.size());
+  g = Eigen::MatrixXd::Zero(n1_, np);
+  c = Vector::Zero(np);
+  Vector row;
+  for (Eigen::Index p = 0; p < np; ++p) {
+    const int eq = pad_eq_[static_cast<std::size_t>(p)];
+    if (eq < n1_) {
+      g(eq, p) = 1;
+    } else {
+      massless_row(eq - n1_, row, c(p));
+      g.col(p) = row;
+    }
+  }
+}
+
+void DropProblem::roots_of_probes(const double* z, const double* zdot, double* g) const {
+  for (std::size_t p = 0; p < pads_.size(); ++p) pads_[p].roots(z[p], zdot[p], g + p * CushionPad::kRootsPerPad);
+}
+
 Vector DropProblem::start(std::vector<PadEvent>& events) {
   const Model& model = system_->model();
   const DofMap& dofs = system_->dofs();

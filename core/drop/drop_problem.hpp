@@ -138,6 +138,9 @@ class DropProblem final : public PiecewiseLinearSystem {
   double stiffness_scale() override;
   Vector piece_force() override;
   int damping_energy_index() const override { return damping_index(); }
+  /// One probe per pad: its node's w (massless: massless_row).
+  void root_probes(Eigen::MatrixXd& g, Vector& c) override;
+  void roots_of_probes(const double* z, const double* zdot, double* g) const override;
 
   double kinetic_energy(const double* y) const;
   /// Work of gravity and the loads up to displacements u (every active DOF).

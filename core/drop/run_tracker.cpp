@@ -207,31 +207,33 @@ const MotionSeries& RunTracker::step_series(int eq, const std::function<void(int
 void RunTracker::exact_peaks_in_step(double t0, double t1,
                                      const std::function<void(int, const Vector*, MotionSeries&)>& series) {
   ++stamp_;
-  const double r = 0.5 * (t1 - t0);
+  // A series may be about another point than the step's middle (the integrator's step, which
+  // an event cut short): its bounds are taken over the farther end.
+  auto radius = [&](const MotionSeries& x) { return std::max(t1 - x.tm, x.tm - t0); };
   // An extremum's value is flat in time: located to 1e-7 of the step (an eighth of a period at
   // most), it is off by ~(omega 1e-7 h)² / 2 < 1e-15 of the motion.
   const double tol = 1e-7 * (t1 - t0);
   // Only where a value could pass its running peak inside the step (its series' bounds) are its
   // turning points looked for: after the first peaks, most steps look for none.
-  auto may_turn = [&](const MotionSeries& x, int k) {  // derivative k + 1 may change sign
-    double middle, spread;
-    x.bounds(k + 1, r, middle, spread);
-    return !(std::abs(middle) > spread);
+  struct Bounds {
+    double middle[4], spread[4];
   };
-  auto could_pass = [&](const MotionSeries& x, int k, double lo, double hi) {
-    double middle, spread;
-    x.bounds(k, r, middle, spread);
-    return (middle - spread < lo || middle + spread > hi) && may_turn(x, k);
+  auto bounds_of = [&](const MotionSeries& x) {
+    Bounds b;
+    x.bounds(radius(x), b.middle, b.spread);
+    return b;
+  };
+  auto may_turn = [](const Bounds& b, int k) { return !(std::abs(b.middle[k + 1]) > b.spread[k + 1]); };  // derivative k + 1 may change sign
+  auto could_pass = [&](const Bounds& b, int k, double lo, double hi) {
+    return (b.middle[k] - b.spread[k] < lo || b.middle[k] + b.spread[k] > hi) && may_turn(b, k);
   };
   std::vector<char> done(static_cast<std::size_t>(dofs_.n_active()), 0);
-  auto pads_on = [&](int eq, const MotionSeries& x) {
-    double middle, spread;
-    x.bounds(0, r, middle, spread);
+  auto pads_on = [&](int eq, const MotionSeries& x, const Bounds& b) {
     for (std::size_t i = 0; i < pads_.size(); ++i) {
       if (p_.pad_equation(static_cast<int>(i)) != eq) continue;
       const CushionPad& pad = p_.pads()[i];
       // The crush does not grow with w: its largest is at w's smallest.
-      if (!(pad.crush(middle - spread) > pads_[i].max_crush) || !may_turn(x, 0)) continue;
+      if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush) || !may_turn(b, 0)) continue;
       each_turn(x, 1, t0, t1, tol, [&](const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); });
     }
   };
@@ -241,24 +243,25 @@ void RunTracker::exact_peaks_in_step(double t0, double t1,
     if (eq < 0) continue;
     NodePeaks& node = nodes_[i];
     const MotionSeries& x = step_series(eq, series);
+    const Bounds b = bounds_of(x);
     const double g = model_.gravity > 0 ? model_.gravity : 1.0;
-    if (could_pass(x, 0, node.min_w, node.max_w))
+    if (could_pass(b, 0, node.min_w, node.max_w))
       each_turn(x, 1, t0, t1, tol, [&](const double* s) { peak(node, s[0], s[2]); });
-    if (could_pass(x, 2, node.min_accel_g * g, node.peak_accel_g * g))
+    if (could_pass(b, 2, node.min_accel_g * g, node.peak_accel_g * g))
       each_turn(x, 3, t0, t1, tol, [&](const double* s) { peak(node, s[0], s[2]); });
-    pads_on(eq, x);
+    pads_on(eq, x, b);
     done[static_cast<std::size_t>(eq)] = 1;
   }
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const int eq = p_.pad_equation(static_cast<int>(i));
     if (done[static_cast<std::size_t>(eq)]) continue;
-    pads_on(eq, step_series(eq, series));
+    const MotionSeries& x = step_series(eq, series);
+    pads_on(eq, x, bounds_of(x));
     done[static_cast<std::size_t>(eq)] = 1;
   }
   // Members: their end moments and torque are linear in the end displacements, so each is a
   // series too, and its extrema are where its own derivative is zero.
   MotionSeries f;
-  f.tm = 0.5 * (t0 + t1);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const MemberMap& map = member_maps_[i];
     for (int row = 0; row < 3; ++row) {
@@ -269,11 +272,12 @@ void RunTracker::exact_peaks_in_step(double t0, double t1,
         const double a = map.s(row, j);
         if (map.eq[static_cast<std::size_t>(j)] < 0 || a == 0) continue;
         const MotionSeries& x = step_series(map.eq[static_cast<std::size_t>(j)], series);
+        f.tm = x.tm;
         if (f.c.size() < x.c.size()) f.c.resize(x.c.size(), 0.0);
         for (std::size_t k = 0; k < x.c.size(); ++k) f.c[k] += a * x.c[k];
         any = true;
       }
-      if (!any || !could_pass(f, 0, -peak_value, peak_value)) continue;
+      if (!any || !could_pass(bounds_of(f), 0, -peak_value, peak_value)) continue;
       each_turn(f, 1, t0, t1, tol, [&](const double* s) { peak_value = std::max(peak_value, std::abs(s[0])); });
     }
   }

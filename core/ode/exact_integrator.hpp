@@ -3,19 +3,21 @@
 // in closed form (PiecePropagator): the state is advanced on it, history rows and peaks are read
 // from it where they are, and events are located on its root functions.
 //
-// Steps are only where the root functions are looked at: an eighth of the period of the piece's
-// fastest rate (kStepsPerPeriod; output_interval where nothing oscillates), so that a root
-// function, made of the modes' motions, crosses zero at most once between two looks unless it
-// grazes zero and falls back: for those, the middle of the step is looked at too, and where the
-// parabola through the three values comes near zero its top is searched for (graze()). A root
-// function that crossed is located by regula falsi (Illinois) on the exact solution, to a few
-// ulps of the time, and so is any other that crossed before it: the step ends just past the
-// first crossing. At a restart, a root function whose value is round-off is judged by its value
-// just after. rtol and atol play no part: nothing is approximated.
+// Each step spans a quarter of the period of the piece's fastest rate (kStepsPerPeriod;
+// output_interval where nothing oscillates), and on it the motion is its Taylor series about the
+// step's middle (the modal equations' own derivatives, to round-off over the step). The root
+// functions depend on the state through a few probes (a pad's node: PiecewiseLinearSystem::
+// root_probes), whose series are formed once a step; the root functions are looked at on them
+// eight times a step, so that one, made of the modes' motions, crosses zero at most once
+// between two looks unless it grazes zero and falls back: where the parabola through three
+// looks comes near zero, its top is searched for (graze()). A root function that crossed is
+// located by regula falsi (Illinois) on the series, and so is any other that crossed before it,
+// then on the closed form itself to a few ulps of the time (polish()): the step ends just past
+// the first crossing. At a restart, a root function whose value is round-off is judged by its
+// value just after. rtol and atol play no part: nothing is approximated.
 //
-// Inside a step, each DOF's motion is also its Taylor series about the step's middle
-// (exact_series: the modal equations' own derivatives, to round-off over the step), on which
-// the drop run finds the exact extrema of displacements, accelerations and crushes.
+// The same series give the drop run each DOF's motion over the step (exact_series), on which it
+// finds the exact extrema of displacements, accelerations, crushes and member forces.
 //
 // Propagators are kept per stiffness of the piece (PiecewiseLinearSystem::stiffness_key): a
 // run that comes back to a combination of pad pieces, and every piece that differs only in its
@@ -42,10 +44,15 @@ class ExactIntegrator final : public Stepper {
   /// DOFs against 0.034 (erk) and 0.059 (bdf), 0.30 at 400 against 0.16 and 0.32, 1.65 at 900
   /// against 0.22 and 0.50. Above, the SUNDIALS methods are the tool.
   static constexpr int kMaxDofs = 1000;
-  /// Looks at the root functions per period of the fastest rate. Measured on random seeds
-  /// 1-3000: with 4, two grazes were missed (seeds 1252 and 1824), with 8 none; M37 takes 179
-  /// and 353 steps.
-  static constexpr double kStepsPerPeriod = 8;
+  /// Steps per period of the fastest rate: the series of a step spans a quarter period.
+  static constexpr double kStepsPerPeriod = 4;
+  /// Looks at the root functions per step (16 a period of the fastest rate), on the step's
+  /// series. Measured on random seeds 1-3000: with 16 looks a period, no graze missed; with 8,
+  /// two were (seeds 1252 and 1824).
+  static constexpr int kLooksPerStep = 4;
+  /// Terms of the series: over a quarter of the fastest period (|lambda| s <= pi/4 from the
+  /// middle) the remainder is below (pi/4)^25 / 25! ~ 1e-28 of the motion.
+  static constexpr int kSeriesOrder = 24;
 
   ExactIntegrator(PiecewiseLinearSystem& system, const IntegratorOptions& options, double t0, const Vector& y0);
 
@@ -59,24 +66,33 @@ class ExactIntegrator final : public Stepper {
   void set_stop_time(double t) override;
   double internal_time() const override { return t_; }
   IntegratorStats stats() const override { return stats_; }
-  /// Terms of the series of exact_series: over an eighth of the fastest period (|lambda| s <=
-  /// pi/8 from the middle) the remainder is below (pi/8)^25 / 25! ~ 1e-35 of the motion.
-  static constexpr int kSeriesOrder = 24;
+  /// The series about the middle of the last step (its Taylor coefficients at series_t_), valid
+  /// over the whole step.
   bool exact_series(double t0, double t1, int i, const Vector* g, MotionSeries& out) override;
 
  private:
-  // The state y at time t of the current piece.
+  // The state y at time t of the current piece, in closed form.
   void state_at(double t, Vector& y) const;
-  // Root functions below zero at both ends of the step [t0, t1] (g1 at its end) that rise to
-  // zero inside it and fall back (a graze): looked at in the middle, and where the parabola
-  // through the three values comes near zero, searched for their largest value. Appends them
-  // to `grazed`; returns the earliest time where one of them is at or above zero (t1: none).
-  double graze(double t0, double t1, const std::vector<double>& g1, std::vector<std::size_t>& grazed);
-  // The first crossing of root functions `crossed` in [t0, t1] (below zero at t0, one of them
-  // at or above zero at t1 with y, g there), to a few ulps; leaves y and g at it.
-  double locate(double t0, double t1, const std::vector<std::size_t>& crossed, Vector& y, std::vector<double>& g);
-  // The largest of root functions `which` at t (g: scratch).
-  double largest_root(double t, const std::vector<std::size_t>& which, Vector& y, std::vector<double>& g);
+  // The series of the motion and of the probes about the middle of [t0, t1].
+  void expand(double t0, double t1);
+  // The root functions at t from the probes' series (inside the expanded step).
+  void series_roots(double t, std::vector<double>& g);
+  // The root functions at the state y, from its probes.
+  void direct_roots(const Vector& y, std::vector<double>& g);
+  // Where root function k, below zero at lo and hi, is at or above zero between them, by a
+  // golden-section search for its largest value (NaN: nowhere).
+  double graze(double lo, double hi, std::size_t k);
+  // The first crossing of the root functions `set` in [a, b] (below zero at a, with values
+  // ga_all there; one of them at or above zero at b, with values g), to a few ulps; leaves g
+  // at it.
+  double locate(double a, double b, const std::vector<std::size_t>& set, const std::vector<double>& ga_all, std::vector<double>& g);
+
+  // The root of the set located on the series at tr (after lo, where the set is below zero), on
+  // the closed form: the state itself, as the system's event handlers read it (the series holds
+  // a root function to the round-off of its largest terms: 1e-12 s of a root where it rises
+  // slowly, random seed 633, 2.5e-10 s in a slow approach, seed 1394). Leaves the state y and
+  // the root functions g there.
+  double polish(double lo, double tr, const std::vector<std::size_t>& set, Vector& y, std::vector<double>& g);
 
   PiecewiseLinearSystem& system_;
   IntegratorOptions options_;
@@ -92,16 +108,28 @@ class ExactIntegrator final : public Stepper {
   Vector y_piece_;
   double t_ = 0, t_stop_;
   double h_ = 0;  // the step of the current piece
-  std::vector<double> g_;  // root functions at t_
+  std::vector<double> g_;  // root functions at t_ (at a restart, those of round-off judged just after)
+  std::vector<double> g_aligned_;  // the values at t_ that the next step's series agree with
+  std::vector<double> offset_;  // what the step's series of each root function is shifted by
   std::vector<int> found_;
   IntegratorStats stats_;
   mutable Vector scratch_;
   double end_t_ = std::numeric_limits<double>::quiet_NaN();  // the last step's end, and the state there
   Vector end_y_;
-  Eigen::MatrixXd series_d_;  // the modal Taylor coefficients at series_t_ (exact_series)
-  Vector series_row_;
-  double series_t_ = std::numeric_limits<double>::quiet_NaN();
+  // The probes of the root functions (PiecewiseLinearSystem::root_probes) on the current piece:
+  // z = c + G' q, and G's modal rows Phi' G.
+  Eigen::SparseMatrix<double> probe_g_;
+  Eigen::MatrixXd probe_gm_;
+  Vector probe_c_, probe_z_, probe_zd_;
+  // The step's series: the modal Taylor coefficients about series_t_ (n x order+1), and the
+  // probes' (p x order+1), valid on [series_t0_, series_t1_] of series_piece_.
+  Eigen::MatrixXd series_d_, probe_series_;
+  double series_t_ = 0, series_t0_ = 0, series_t1_ = -1;
   const PiecePropagator* series_piece_ = nullptr;
+  Vector series_row_;
+  std::vector<double> look_t_;  // the times the step looked at the root functions, and their values
+  std::vector<std::vector<double>> looks_;
+  std::vector<double> scratch_g_;
 };
 
 }  // namespace dropgrid

@@ -38,6 +38,12 @@ class PiecewiseLinearSystem : public OdeSystem {
   virtual Vector piece_force() = 0;
   /// The index in y of the state that integrates the damping's power v' C v (-1: none).
   virtual int damping_energy_index() const = 0;
+  /// The root functions depend on the state only through a few probes z = c + G' q, with rates
+  /// z' = G' v, G (n x p) and c constant on the current piece (a pad's node, massed or
+  /// massless): the integrator follows the probes on its series of the motion.
+  virtual void root_probes(Eigen::MatrixXd& g, Vector& c) = 0;
+  /// The root functions (OdeSystem::roots) at the probes' values z and rates zdot.
+  virtual void roots_of_probes(const double* z, const double* zdot, double* g) const = 0;
 };
 
 }  // namespace dropgrid

@@ -46,22 +46,31 @@ struct MotionSeries {
     out[2] = 2 * d2;
     out[3] = 6 * d3;
   }
-  /// Bounds of derivative k (0 .. 3) within r of the middle: its value there, k! c_k, and how
-  /// far it can move from it, the sum over j > k of j!/(j-k)! |c_j| r^(j-k).
-  void bounds(int k, double r, double& middle, double& spread) const {
-    auto falling = [k](double j) {  // j!/(j-k)!
-      double f = 1;
-      for (int i = 0; i < k; ++i) f *= j - i;
-      return f;
-    };
-    const auto ks = static_cast<std::size_t>(k);
-    middle = c.size() > ks ? falling(k) * c[ks] : 0.0;
-    spread = 0;
+  /// Bounds of the value and its first three derivatives (k = 0 .. 3) within r of the middle:
+  /// their values there, k! c_k, and how far each can move from it, the sum over j > k of
+  /// j!/(j-k)! |c_j| r^(j-k). One pass over the terms.
+  void bounds(double r, double middle[4], double spread[4]) const {
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;  // sums of |c_j| r^j times 1, j, j(j-1), j(j-1)(j-2)
     double power = 1;
-    for (std::size_t j = ks + 1; j < c.size(); ++j) {
+    const std::size_t n = c.size();
+    for (std::size_t j = 1; j < n; ++j) {
       power *= r;
-      spread += falling(static_cast<double>(j)) * std::abs(c[j]) * power;
+      const double a = std::abs(c[j]) * power, x = static_cast<double>(j);
+      s0 += a;
+      s1 += x * a;
+      s2 += x * (x - 1) * a;
+      s3 += x * (x - 1) * (x - 2) * a;
     }
+    auto coefficient = [&](std::size_t j) { return j < n ? c[j] : 0.0; };
+    middle[0] = coefficient(0);
+    middle[1] = coefficient(1);
+    middle[2] = 2 * coefficient(2);
+    middle[3] = 6 * coefficient(3);
+    // The term j = k itself is the middle value, not a move from it.
+    spread[0] = s0;
+    spread[1] = r > 0 ? (s1 - std::abs(middle[1]) * r) / r : 0.0;
+    spread[2] = r > 0 ? (s2 - std::abs(middle[2]) * r * r) / (r * r) : 0.0;
+    spread[3] = r > 0 ? (s3 - std::abs(middle[3]) * r * r * r) / (r * r * r) : 0.0;
   }
 };
 
