@@ -376,6 +376,18 @@ void DropProblem::massless_displacements(const double* const* y, int count, Eige
   massless_factor().solve(out.data(), out.data(), count);
 }
 
+void DropProblem::massless_series(const Eigen::MatrixXd& q1, Eigen::MatrixXd& q2) {
+  const auto m = static_cast<int>(q1.cols());
+  q2.resize(n2_, m);
+  if (n2_ == 0 || m == 0) return;
+  const std::vector<double> zero(static_cast<std::size_t>(n1_), 0.0);
+  total_force(zero.data(), f_);
+  const PartitionedMatrix& b = cs_->blocks();
+  for (int j = 0; j < m; ++j) multiply_transposed(b.k12, q1.col(j).data(), q2.col(j).data(), -1.0, 0.0);
+  q2.col(0) += f_.tail(n2_);
+  massless_factor().solve(q2.data(), q2.data(), m);
+}
+
 void DropProblem::massless_row(int e2, Vector& g, double& c) {
   // q2 = K22'⁻¹ (f2 - K21 q): row e2 of K22'⁻¹ is x = K22'⁻¹ e (symmetric), so g = -K12 x and
   // c = x' f2.

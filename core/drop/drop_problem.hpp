@@ -119,6 +119,10 @@ class DropProblem final : public PiecewiseLinearSystem {
   /// Massless DOF e2's displacement as c + g' q of the massed ones, on the current pieces (its
   /// velocity, acceleration and jerk are g' of theirs: the massless forces are constant there).
   void massless_row(int e2, Vector& g, double& c);
+  /// The massless DOFs' Taylor series from the massed ones' (rows: DOFs, columns: the
+  /// coefficients), on the current pieces: q2 = K22'^-1 (f2 - K21 q) term by term, the constant
+  /// forces in the first (one solve of as many columns).
+  void massless_series(const Eigen::MatrixXd& q1, Eigen::MatrixXd& q2);
   /// The result of the last kinematics() call.
   const Kinematics& last_kinematics() const { return kinematics_; }
 

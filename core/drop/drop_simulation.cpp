@@ -266,9 +266,9 @@ class DropRun {
   void sample_step(Stepper& integ, double t_prev) {
     integ.dense(t_, 1, ydot_);
     if (t_ - t_prev > 1e-6 * an_.output_interval) {
-      MotionSeries probe;
-      if (integ.exact_series(t_prev, t_, 0, nullptr, probe)) {
-        track_.exact_peaks_in_step(t_prev, t_, [&](int eq, const Vector* g, MotionSeries& w) { integ.exact_series(t_prev, t_, eq, g, w); });
+      double about = 0;
+      if (const Eigen::MatrixXd* q = integ.exact_series(t_prev, t_, about)) {
+        track_.exact_peaks_in_step(t_prev, t_, *q, about);
       } else {
         const double tm = 0.5 * (t_prev + t_);
         integ.dense(tm, 0, ys_);
@@ -284,7 +284,6 @@ class DropRun {
   void restart_at_event(Stepper& integ, const std::vector<int>& found) {
     for (const PadEvent& e : problem_.handle_roots(t_, y_.data(), found.data())) report(e);
     integ.reinit(t_, y_);
-    track_.on_restart();
     ++result_.restarts;
     problem_.rhs(t_, y_.data(), ydot_.data());
     track_.sample(y_.data(), ydot_.data(), nullptr);

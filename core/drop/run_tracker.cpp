@@ -184,28 +184,28 @@ void each_turn(const MotionSeries& x, int k, double t0, double t1, double tol, A
 
 }  // namespace
 
-const MotionSeries& RunTracker::step_series(int eq, const std::function<void(int, const Vector*, MotionSeries&)>& series) {
+const MotionSeries& RunTracker::step_series(int eq) {
   const auto e = static_cast<std::size_t>(eq);
-  if (series_stamp_[e] == stamp_) return step_series_[e];
-  series_stamp_[e] = stamp_;
   MotionSeries& w = step_series_[e];
+  if (series_stamp_[e] == stamp_) return w;
+  series_stamp_[e] = stamp_;
   const int n1 = p_.n1();
-  if (eq < n1) {
-    series(eq, nullptr, w);
-    return w;
+  if (eq >= n1 && !q2_made_) {
+    p_.massless_series(*q1_series_, q2_series_);
+    q2_made_ = true;
   }
-  auto it = massless_rows_.find(eq);
-  if (it == massless_rows_.end()) {
-    it = massless_rows_.emplace(eq, std::pair<Vector, double>()).first;
-    p_.massless_row(eq - n1, it->second.first, it->second.second);
-  }
-  series(-1, &it->second.first, w);
-  w.c[0] += it->second.second;
+  const Eigen::MatrixXd& q = eq < n1 ? *q1_series_ : q2_series_;
+  const Eigen::Index row = eq < n1 ? eq : eq - n1;
+  w.tm = series_tm_;
+  w.c.resize(static_cast<std::size_t>(q.cols()));
+  for (Eigen::Index j = 0; j < q.cols(); ++j) w.c[static_cast<std::size_t>(j)] = q(row, j);
   return w;
 }
 
-void RunTracker::exact_peaks_in_step(double t0, double t1,
-                                     const std::function<void(int, const Vector*, MotionSeries&)>& series) {
+void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd& q1, double tm) {
+  q1_series_ = &q1;
+  series_tm_ = tm;
+  q2_made_ = false;
   ++stamp_;
   // A series may be about another point than the step's middle (the integrator's step, which
   // an event cut short): its bounds are taken over the farther end.
@@ -242,7 +242,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1,
     const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
     if (eq < 0) continue;
     NodePeaks& node = nodes_[i];
-    const MotionSeries& x = step_series(eq, series);
+    const MotionSeries& x = step_series(eq);
     const Bounds b = bounds_of(x);
     const double g = model_.gravity > 0 ? model_.gravity : 1.0;
     if (could_pass(b, 0, node.min_w, node.max_w))
@@ -255,7 +255,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1,
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const int eq = p_.pad_equation(static_cast<int>(i));
     if (done[static_cast<std::size_t>(eq)]) continue;
-    const MotionSeries& x = step_series(eq, series);
+    const MotionSeries& x = step_series(eq);
     pads_on(eq, x, bounds_of(x));
     done[static_cast<std::size_t>(eq)] = 1;
   }
@@ -271,7 +271,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1,
       for (int j = 0; j < 6; ++j) {
         const double a = map.s(row, j);
         if (map.eq[static_cast<std::size_t>(j)] < 0 || a == 0) continue;
-        const MotionSeries& x = step_series(map.eq[static_cast<std::size_t>(j)], series);
+        const MotionSeries& x = step_series(map.eq[static_cast<std::size_t>(j)]);
         f.tm = x.tm;
         if (f.c.size() < x.c.size()) f.c.resize(x.c.size(), 0.0);
         for (std::size_t k = 0; k < x.c.size(); ++k) f.c[k] += a * x.c[k];

@@ -5,8 +5,6 @@
 #pragma once
 
 #include <array>
-#include <functional>
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -58,18 +56,16 @@ class RunTracker {
   /// values at its start (0), middle (m) and end (1).
   void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
                      const double* yd1);
-  /// The same from the exact solution (ExactIntegrator): series(eq, nullptr, w) gives massed
-  /// DOF eq's motion over the step [t0, t1] as a series, series(-1, &g, w) that of the
-  /// combination g' q (massless DOFs are c + g' q, DropProblem::massless_row). The extrema of
-  /// w and of a are located where v and the jerk change sign (at the step's ends and middle,
-  /// then by regula falsi), and those of the members' end moments and torques where their own
-  /// derivatives do, so the peaks of every output node, the largest crush of every pad and the
-  /// members' largest moments are those of the solution itself. Only values that could pass
-  /// their running peak inside the step (by their series' bounds) are searched.
-  void exact_peaks_in_step(double t0, double t1, const std::function<void(int, const Vector*, MotionSeries&)>& series);
+  /// The same from the exact solution (ExactIntegrator): q1 holds every massed DOF's motion
+  /// over the step [t0, t1] as a Taylor series about tm (a row each; the massless DOFs' follow,
+  /// DropProblem::massless_series). The extrema of w and of a are located where v and the jerk
+  /// change sign (at the step's ends and middle, then by regula falsi), and those of the
+  /// members' end moments and torques where their own derivatives do, so the peaks of every
+  /// output node, the largest crush of every pad and the members' largest moments are those of
+  /// the solution itself. Only values that could pass their running peak inside the step (by
+  /// their series' bounds) are searched.
+  void exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd& q1, double tm);
   void on_event(const PadEvent& e);
-  /// After every restart of the integrator: the pieces of the pad laws may have changed.
-  void on_restart() { massless_rows_.clear(); }
   /// The structure at the last sample that made a history row.
   Snapshot snapshot(double t, long row) const;
 
@@ -103,15 +99,18 @@ class RunTracker {
   };
   std::vector<MemberMap> member_maps_;
   // exact_peaks_in_step: each DOF's series over the current step, made when first asked for
-  // (valid where series_stamp_ is stamp_).
-  const MotionSeries& step_series(int eq, const std::function<void(int, const Vector*, MotionSeries&)>& series);
+  // (valid where series_stamp_ is stamp_), the massless ones from one solve (q2_series_).
+  const MotionSeries& step_series(int eq);
   std::vector<MotionSeries> step_series_;
   std::vector<long> series_stamp_;
   long stamp_ = 0;
+  const Eigen::MatrixXd* q1_series_ = nullptr;
+  double series_tm_ = 0;
+  Eigen::MatrixXd q2_series_;
+  bool q2_made_ = false;
   std::vector<MemberEndForces> end_forces_;    // at the last sample
   std::vector<double> pad_force_, pad_crush_;  // at the last history row
   bool started_ = false;
-  std::map<int, std::pair<Vector, double>> massless_rows_;  // massless DOF -> (g, c) of the pieces in force
 };
 
 }  // namespace dropgrid

@@ -100,6 +100,7 @@ void ExactIntegrator::expand(double t0, double t1) {
   series_t0_ = t0;
   series_t1_ = t1;
   series_piece_ = piece_;
+  series_q_made_ = false;
 }
 
 void ExactIntegrator::series_roots(double t, std::vector<double>& g) {
@@ -118,16 +119,14 @@ void ExactIntegrator::series_roots(double t, std::vector<double>& g) {
   for (std::size_t k = 0; k < g.size(); ++k) g[k] += offset_[k];
 }
 
-bool ExactIntegrator::exact_series(double t0, double t1, int i, const Vector* g, MotionSeries& out) {
+const Eigen::MatrixXd* ExactIntegrator::exact_series(double t0, double t1, double& tm) {
   if (piece_ != series_piece_ || t0 < series_t0_ || t1 > series_t1_) expand(t0, t1);
-  if (g)
-    series_row_.noalias() = piece_->modes().transpose() * *g;
-  else
-    series_row_ = piece_->modes().row(i).transpose();
-  out.tm = series_t_;
-  out.c.resize(kSeriesOrder + 1);
-  Eigen::Map<Vector>(out.c.data(), kSeriesOrder + 1).noalias() = series_d_.transpose() * series_row_;
-  return true;
+  if (!series_q_made_) {
+    series_q_.noalias() = piece_->modes() * series_d_;
+    series_q_made_ = true;
+  }
+  tm = series_t_;
+  return &series_q_;
 }
 
 void ExactIntegrator::set_stop_time(double t) { t_stop_ = std::min(t, options_.t_stop); }

@@ -68,7 +68,7 @@ class ExactIntegrator final : public Stepper {
   IntegratorStats stats() const override { return stats_; }
   /// The series about the middle of the last step (its Taylor coefficients at series_t_), valid
   /// over the whole step.
-  bool exact_series(double t0, double t1, int i, const Vector* g, MotionSeries& out) override;
+  const Eigen::MatrixXd* exact_series(double t0, double t1, double& tm) override;
 
  private:
   // The state y at time t of the current piece, in closed form.
@@ -126,7 +126,8 @@ class ExactIntegrator final : public Stepper {
   Eigen::MatrixXd series_d_, probe_series_;
   double series_t_ = 0, series_t0_ = 0, series_t1_ = -1;
   const PiecePropagator* series_piece_ = nullptr;
-  Vector series_row_;
+  Eigen::MatrixXd series_q_;  // the physical series Phi * series_d_ (exact_series), made when asked
+  bool series_q_made_ = false;
   std::vector<double> look_t_;  // the times the step looked at the root functions, and their values
   std::vector<std::vector<double>> looks_;
   std::vector<double> scratch_g_;

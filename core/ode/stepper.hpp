@@ -8,6 +8,7 @@
 // (an event) the caller restarts the stepper with reinit().
 #pragma once
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <vector>
 
@@ -100,9 +101,10 @@ class Stepper {
   /// The end of the last step (after a root it may be ahead of the root).
   virtual double internal_time() const = 0;
   virtual IntegratorStats stats() const = 0;
-  /// DOF i's (g null) or the combination g' q's motion over the last step [t0, t1] as a
-  /// series (MotionSeries); false where the stepper has none.
-  virtual bool exact_series(double /*t0*/, double /*t1*/, int /*i*/, const Vector* /*g*/, MotionSeries& /*out*/) { return false; }
+  /// The motion of every second-order DOF over the last step [t0, t1] as series about tm: row
+  /// i holds DOF i's Taylor coefficients (MotionSeries::c), valid until the next step; null
+  /// where the stepper has none.
+  virtual const Eigen::MatrixXd* exact_series(double /*t0*/, double /*t1*/, double& /*tm*/) { return nullptr; }
 };
 
 }  // namespace dropgrid
