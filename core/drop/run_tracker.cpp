@@ -168,7 +168,8 @@ void sign_change(const MotionSeries& x, int k, double a, double fa, double b, do
 }
 
 // Calls at(s) with x's motion at every zero of its derivative k inside [t0, t1] (looked for
-// between the ends and the middle: a step is at most an eighth of the fastest period).
+// between the ends and the middle: a step is at most a quarter of the fastest period, so each
+// half holds one turn of it at most).
 template <class At>
 void each_turn(const MotionSeries& x, int k, double t0, double t1, double tol, At at) {
   const double times[3] = {t0, 0.5 * (t0 + t1), t1};
@@ -210,8 +211,8 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
   // A series may be about another point than the step's middle (the integrator's step, which
   // an event cut short): its bounds are taken over the farther end.
   auto radius = [&](const MotionSeries& x) { return std::max(t1 - x.tm, x.tm - t0); };
-  // An extremum's value is flat in time: located to 1e-7 of the step (an eighth of a period at
-  // most), it is off by ~(omega 1e-7 h)² / 2 < 1e-15 of the motion.
+  // An extremum's value is flat in time: located to 1e-7 of the step (a quarter of a period at
+  // most), it is off by ~(omega 1e-7 h)² / 2 ~ 1e-14 of the motion.
   const double tol = 1e-7 * (t1 - t0);
   // Only where a value could pass its running peak inside the step (its series' bounds) are its
   // turning points looked for: after the first peaks, most steps look for none.

@@ -39,10 +39,10 @@ namespace dropgrid {
 class ExactIntegrator final : public Stepper {
  public:
   /// The largest model solved exactly, in massed DOFs. A propagator costs O(n³) per
-  /// combination of pad stiffnesses and every look O(n²): measured (bench_drop BM_GridExact,
-  /// 20 ms drops of grids on report pads, one propagator), exact takes 0.024 s at 100 massed
-  /// DOFs against 0.034 (erk) and 0.059 (bdf), 0.30 at 400 against 0.16 and 0.32, 1.65 at 900
-  /// against 0.22 and 0.50. Above, the SUNDIALS methods are the tool.
+  /// combination of pad stiffnesses and every step O(n²): measured (bench_drop BM_GridExact,
+  /// 20 ms drops of grids on report pads, one propagator, one run), exact takes 0.016 s at 100
+  /// massed DOFs against 0.024 (erk) and 0.041 (bdf), 0.18 at 400 against 0.13 and 0.21, 1.03
+  /// at 900 against 0.21 and 0.39. Above, the SUNDIALS methods are the tool.
   static constexpr int kMaxDofs = 1000;
   /// Steps per period of the fastest rate: the series of a step spans a quarter period.
   static constexpr double kStepsPerPeriod = 4;
