@@ -1,8 +1,10 @@
 #include "core/drop/run_tracker.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
+
+#include "core/ode/regula_falsi.hpp"
 
 namespace dropgrid {
 namespace {
@@ -147,24 +149,14 @@ namespace {
 // Where derivative k (1 or 3) of series x changes sign inside [a, b], whose ends have the
 // opposite signs fa, fb of it: regula falsi (Illinois) to tol; s gets x's motion there.
 void sign_change(const MotionSeries& x, int k, double a, double fa, double b, double fb, double tol, double* s) {
-  int side = 0;
-  for (int iter = 0; iter < 100 && b - a > tol; ++iter) {
-    double t = b - fb * (b - a) / (fb - fa);
-    if (!(t > a && t < b)) t = 0.5 * (a + b);
-    x.at(t, s);
-    if ((s[k] > 0) == (fb > 0)) {
-      b = t;
-      fb = s[k];
-      if (side == -1) fa *= 0.5;
-      side = -1;
-    } else {
-      a = t;
-      fa = s[k];
-      if (side == 1) fb *= 0.5;
-      side = 1;
-    }
-  }
-  x.at(0.5 * (a + b), s);
+  const double sign = fa < 0 ? 1.0 : -1.0;  // rising through zero
+  const double t = illinois(
+      [&](double u) {
+        x.at(u, s);
+        return sign * s[k];
+      },
+      a, sign * fa, b, sign * fb, tol, 100);
+  x.at(t, s);
 }
 
 // Calls at(s) with x's motion at every zero of its derivative k inside [t0, t1] (looked for

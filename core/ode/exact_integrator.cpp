@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/ode/regula_falsi.hpp"
 
 namespace dropgrid {
 
@@ -173,25 +174,14 @@ double ExactIntegrator::locate(double a, double b, const std::vector<std::size_t
   }
   const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
   std::vector<double>& gm_all = scratch_g_;
-  int side = 0;
-  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
-    double tm = b - gb * (b - a) / (gb - ga);
-    if (!(tm > a && tm < b)) tm = 0.5 * (a + b);
-    series_roots(tm, gm_all);
-    double gm = -std::numeric_limits<double>::infinity();
-    for (std::size_t k : set) gm = std::max(gm, gm_all[k]);
-    if (gm >= 0) {
-      b = tm;
-      gb = gm;
-      if (side == -1) ga *= 0.5;
-      side = -1;
-    } else {
-      a = tm;
-      ga = gm;
-      if (side == 1) gb *= 0.5;
-      side = 1;
-    }
-  }
+  b = illinois(
+      [&](double t) {
+        series_roots(t, gm_all);
+        double m = -std::numeric_limits<double>::infinity();
+        for (std::size_t k : set) m = std::max(m, gm_all[k]);
+        return m;
+      },
+      a, ga, b, gb, tol);
   series_roots(b, g);
   return b;
 }
@@ -233,24 +223,7 @@ double ExactIntegrator::polish(double lo, double tr, const std::vector<std::size
     largest(tr);
     return tr;
   }
-  const double tol = 8 * eps * std::abs(b);
-  int side = 0;
-  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
-    double tm = b - gb * (b - a) / (gb - ga);
-    if (!(tm > a && tm < b)) tm = 0.5 * (a + b);
-    const double gm = largest(tm);
-    if (gm >= 0) {
-      b = tm;
-      gb = gm;
-      if (side == -1) ga *= 0.5;
-      side = -1;
-    } else {
-      a = tm;
-      ga = gm;
-      if (side == 1) gb *= 0.5;
-      side = 1;
-    }
-  }
+  b = illinois(largest, a, ga, b, gb, 8 * eps * std::abs(b));
   largest(b);
   return b;
 }

@@ -1,0 +1,35 @@
+// Regula falsi with the Illinois modification: the bracketing root search of the event and
+// extremum locators (ExactIntegrator, RunTracker). Each trial keeps the sign change bracketed;
+// where the same end is kept twice, the other end's value is halved, so the bracket shrinks
+// from both sides (superlinearly, against the linear crawl of plain regula falsi on a convex
+// function).
+#pragma once
+
+namespace dropgrid {
+
+/// Narrows [a, b], where f(a) = fa < 0 <= fb = f(b), until b - a <= tol (or max_iter trials),
+/// and returns its end b: the earliest time tried at which f is at or above zero. A trial that
+/// falls outside the bracket (round-off) is its middle instead.
+template <class F>
+double illinois(F&& f, double a, double fa, double b, double fb, double tol, int max_iter = 200) {
+  int side = 0;  // which end was kept at the last trial
+  for (int iter = 0; iter < max_iter && b - a > tol; ++iter) {
+    double t = b - fb * (b - a) / (fb - fa);
+    if (!(t > a && t < b)) t = 0.5 * (a + b);
+    const double ft = f(t);
+    if (ft >= 0) {
+      b = t;
+      fb = ft;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = t;
+      fa = ft;
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    }
+  }
+  return b;
+}
+
+}  // namespace dropgrid
