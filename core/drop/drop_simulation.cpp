@@ -9,6 +9,7 @@
 #include "core/drop/event_window.hpp"
 #include "core/error.hpp"
 #include "core/ode/exact_integrator.hpp"
+#include "core/ode/regula_falsi.hpp"
 
 namespace dropgrid {
 
@@ -216,28 +217,18 @@ class DropRun {
     }
     const double tol = 100 * std::numeric_limits<double>::epsilon() * (std::abs(t_end) + (t_end - t_prev));
     Vector ym(y_.size());
-    double t = t_;  // the root on the interpolant: the first trial
-    int side = 0;   // Illinois: which end was kept last
     bool b_stepped = false;  // whether yb is from the method's steps
-    for (int iter = 0; iter < 30 && b - a > tol; ++iter) {
-      t = std::clamp(t, a + 0.5 * tol, b - 0.5 * tol);
+    auto stepped = [&](double t) {  // the method's own state at t: each trial one integration
       integ.integrate_to(t_prev, y0_, t, ym);
       const double gm = largest(t, ym);
-      if (gm >= 0) {
-        b = t;
-        gb = gm;
+      if (gm >= 0) {  // the bracket's new end b
         yb = ym;
         b_stepped = true;
-        if (side == -1) ga *= 0.5;
-        side = -1;
-      } else {
-        a = t;
-        ga = gm;
-        if (side == 1) gb *= 0.5;
-        side = 1;
       }
-      t = b - gb * (b - a) / (gb - ga);
-    }
+      return gm;
+    };
+    // The root on the interpolant, t_, is the first trial.
+    b = illinois(stepped, a, ga, b, gb, tol, 30, std::clamp(t_, a + 0.5 * tol, b - 0.5 * tol));
     if (!b_stepped) integ.integrate_to(t_prev, y0_, b, yb);
     t_ = b;
     y_ = yb;
