@@ -325,6 +325,19 @@ TEST(Properties, Seed2445SeparationInsideAJump) { EXPECT_TRUE(check_seed(2445).e
 TEST(Properties, Seed1869RootAtRoundOffAfterContact) { EXPECT_TRUE(check_seed(1869).empty()); }
 TEST(Properties, Seed606RootAtRoundOffAfterSeparation) { EXPECT_TRUE(check_seed(606).empty()); }
 TEST(Properties, Seed823EarlierCrossingInsideTheStep) { EXPECT_TRUE(check_seed(823).empty()); }
+// And those of its steps made of series (each checked before and after the fix):
+//   4    a root function at -1.1e-13 by the closed form came out of the step's series at
+//        +3e-14 (the round-off of its largest terms): found again at once, for ever; each
+//        step's series of the root functions now agrees with their values at its start.
+//   1394 a contact that rose through zero and fell back before another pad's crossing in the
+//        same look interval was missed (a stop 55 ms late); and the series' root lay 2.5e-10 s
+//        after the closed form's. Grazes before a crossing are searched, and every crossing is
+//        located again on the closed form.
+//   633  a pad recontacted 2.5e-12 s after its contact: the series' root lay before the closed
+//        form's, where the pad's handler saw no contact.
+TEST(Properties, Seed4SeriesRoundOffAtARestart) { EXPECT_TRUE(check_seed(4).empty()); }
+TEST(Properties, Seed1394GrazeBeforeACrossing) { EXPECT_TRUE(check_seed(1394).empty()); }
+TEST(Properties, Seed633RootOnTheClosedForm) { EXPECT_TRUE(check_seed(633).empty()); }
 // Open (issue 20), run with --gtest_also_run_disabled_tests. Of seeds 1-5000, 13 fail:
 //   bdf's energy balance between 1e-6 and 3e-6 (the target is 1e-7; it is bdf's numerical
 //        dissipation of the motion, about fivefold less per decade of rtol): 852, 1495, 1896,
