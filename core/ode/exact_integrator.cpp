@@ -44,11 +44,10 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   // a pad on a massed node probes one DOF).
   Eigen::MatrixXd g;
   system_.root_probes(g, probe_c_);
-  probe_g_ = g.sparseView();
-  probe_gm_ = piece_->modes().transpose() * probe_g_;
+  probe_gm_ = piece_->modes().transpose() * Eigen::SparseMatrix<double>(g.sparseView());
   probe_z_.resize(probe_c_.size());
   probe_zd_.resize(probe_c_.size());
-  direct_roots(y, g_);
+  system_.roots(t, y.data(), g_.data());
   // A root function whose value at the restart is round-off (it moves more in the next 1e-9 of
   // a step than its size: the separation of a pad that has just come into contact, +7e-16 at
   // the contact point, random seed 1869; the contact of one that has just separated, -2e-16,
@@ -58,17 +57,10 @@ void ExactIntegrator::reinit(double t, const Vector& y) {
   const double dt = std::max(1e3 * std::numeric_limits<double>::epsilon() * std::abs(t), 1e-9 * std::min(h_, 1.0));
   std::vector<double> later(g_.size());
   state_at(t + dt, scratch_);
-  direct_roots(scratch_, later);
+  system_.roots(t + dt, scratch_.data(), later.data());
   for (std::size_t k = 0; k < g_.size(); ++k)
     if (later[k] < 0 && (g_[k] >= 0 || std::abs(g_[k]) < std::abs(later[k] - g_[k]))) g_[k] = later[k];
   g_aligned_ = g_;  // the step's series starts from these (their shift by 1e-9 of a step is round-off)
-}
-
-void ExactIntegrator::direct_roots(const Vector& y, std::vector<double>& g) {
-  probe_z_.noalias() = probe_g_.transpose() * y.head(n_);
-  probe_z_ += probe_c_;
-  probe_zd_.noalias() = probe_g_.transpose() * y.segment(n_, n_);
-  system_.roots_of_probes(probe_z_.data(), probe_zd_.data(), g.data());
 }
 
 void ExactIntegrator::state_at(double t, Vector& y) const {

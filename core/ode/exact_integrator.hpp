@@ -77,8 +77,6 @@ class ExactIntegrator final : public Stepper {
   void expand(double t0, double t1);
   // The root functions at t from the probes' series (inside the expanded step).
   void series_roots(double t, std::vector<double>& g);
-  // The root functions at the state y, from its probes.
-  void direct_roots(const Vector& y, std::vector<double>& g);
   // Where root function k, below zero at lo and hi, is at or above zero between them, by a
   // golden-section search for its largest value (NaN: nowhere).
   double graze(double lo, double hi, std::size_t k);
@@ -116,9 +114,8 @@ class ExactIntegrator final : public Stepper {
   mutable Vector scratch_;
   double end_t_ = std::numeric_limits<double>::quiet_NaN();  // the last step's end, and the state there
   Vector end_y_;
-  // The probes of the root functions (PiecewiseLinearSystem::root_probes) on the current piece:
-  // z = c + G' q, and G's modal rows Phi' G.
-  Eigen::SparseMatrix<double> probe_g_;
+  // The probes of the root functions (PiecewiseLinearSystem::root_probes) on the current piece,
+  // z = c + G' q: G's modal rows Phi' G, and c.
   Eigen::MatrixXd probe_gm_;
   Vector probe_c_, probe_z_, probe_zd_;
   // The step's series: the modal Taylor coefficients about series_t_ (n x order+1), and the
