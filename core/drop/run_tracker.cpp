@@ -200,9 +200,9 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
   series_tm_ = tm;
   q2_made_ = false;
   ++stamp_;
-  // A series may be about another point than the step's middle (the integrator's step, which
-  // an event cut short): its bounds are taken over the farther end.
-  auto radius = [&](const MotionSeries& x) { return std::max(t1 - x.tm, x.tm - t0); };
+  // The series are about tm, which may be another point than the step's middle (the
+  // integrator's step, which an event cut short): their bounds are taken over the farther end.
+  const double r = std::max(t1 - tm, tm - t0);
   // An extremum's value is flat in time: located to 1e-7 of the step (a quarter of a period at
   // most), it is off by ~(omega 1e-7 h)² / 2 ~ 1e-14 of the motion.
   const double tol = 1e-7 * (t1 - t0);
@@ -213,7 +213,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
   };
   auto bounds_of = [&](const MotionSeries& x) {
     Bounds b;
-    x.bounds(radius(x), b.middle, b.spread);
+    x.bounds(r, b.middle, b.spread);
     return b;
   };
   auto may_turn = [](const Bounds& b, int k) { return !(std::abs(b.middle[k + 1]) > b.spread[k + 1]); };  // derivative k + 1 may change sign
@@ -255,6 +255,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
   // Members: their end moments and torque are linear in the end displacements, so each is a
   // series too, and its extrema are where its own derivative is zero.
   MotionSeries f;
+  f.tm = tm;
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const MemberMap& map = member_maps_[i];
     for (int row = 0; row < 3; ++row) {
@@ -265,7 +266,6 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
         const double a = map.s(row, j);
         if (map.eq[static_cast<std::size_t>(j)] < 0 || a == 0) continue;
         const MotionSeries& x = step_series(map.eq[static_cast<std::size_t>(j)]);
-        f.tm = x.tm;
         if (f.c.size() < x.c.size()) f.c.resize(x.c.size(), 0.0);
         for (std::size_t k = 0; k < x.c.size(); ++k) f.c[k] += a * x.c[k];
         any = true;
