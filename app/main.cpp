@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/input_error.hpp"
 #include "io/output_error.hpp"
+#include "io/printable.hpp"
 
 int main(int argc, char** argv) {
   using namespace dropgrid;
@@ -173,16 +174,16 @@ int main(int argc, char** argv) {
     if (*ladder_cmd) return app::run_generate_ladder(gen);
     if (*platform_cmd) return app::run_generate_platform(gen);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+    std::fprintf(stderr, "dropgrid: error: %s\n", printable(e.what()).c_str());
     return 1;
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "dropgrid: error: %s\n", e.what());
+    std::fprintf(stderr, "dropgrid: error: %s\n", printable(e.what()).c_str());
     return 1;
   } catch (const SolverError& e) {
-    std::fprintf(stderr, "dropgrid: solver error: %s\n", e.what());
+    std::fprintf(stderr, "dropgrid: solver error: %s\n", printable(e.what()).c_str());
     return 1;
   } catch (const std::exception& e) {  // a UsageError or std::bad_alloc: dropgrid's fault or the machine's
-    std::fprintf(stderr, "dropgrid: internal error: %s\n", e.what());
+    std::fprintf(stderr, "dropgrid: internal error: %s\n", printable(e.what()).c_str());
     return 1;
   }
   return 0;

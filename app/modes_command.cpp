@@ -26,7 +26,7 @@ int run_modes(const ModesArgs& args) {
   } catch (const ModelError& e) {
     throw InputError(loaded.sources.format(e));
   } catch (const MechanismError& e) {
-    throw InputError(args.model + ": " + e.what());
+    throw InputError(loaded.sources.format(e));
   }
   const ModalResult modes = compute_modes(*system, options);
 

@@ -90,7 +90,7 @@ int run_drop(const RunArgs& args) {
   } catch (const ModelError& e) {
     throw InputError(loaded.sources.format(e));
   } catch (const MechanismError& e) {
-    throw InputError(args.model + ": " + e.what());
+    throw InputError(loaded.sources.format(e));
   }
 
   make_output_dir(args.out);

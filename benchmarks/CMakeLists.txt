@@ -18,3 +18,9 @@ add_executable(bench_scaling bench_scaling.cpp dense_baseline.cpp stream_triad.c
 target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_scaling PRIVATE dropgrid_generators dropgrid_process OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_scaling)
+
+# Reading model files up to the 10⁶-DOF grid (issue 11): time and the peak memory of a read.
+add_executable(bench_read bench_read.cpp benchmark_main.cpp)
+target_include_directories(bench_read PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_read PRIVATE dropgrid_io dropgrid_generators dropgrid_process benchmark::benchmark)
+dropgrid_target_defaults(bench_read)

@@ -5,7 +5,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set_target_properties(dropgrid_sundials PROPERTIES EXPORT_NAME sundials)
-install(TARGETS dropgrid_elements dropgrid_core dropgrid_generators dropgrid_io dropgrid_sundials dropgrid
+set_target_properties(dropgrid_libyaml PROPERTIES EXPORT_NAME libyaml)
+install(TARGETS dropgrid_elements dropgrid_core dropgrid_generators dropgrid_io dropgrid_sundials dropgrid_libyaml dropgrid
         EXPORT dropgridTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

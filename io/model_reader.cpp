@@ -1,14 +1,15 @@
 #include "io/model_reader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
-#include <sstream>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/model/validate.hpp"
+#include "io/text_file.hpp"
+#include "io/yaml_document.hpp"
 #include "io/yaml_field.hpp"
 
 namespace dropgrid {
@@ -21,10 +22,9 @@ struct Material {
 
 class Reader {
  public:
-  Reader(Model& model, SourceMap& sources) : m_(model), sources_(sources) {}
+  explicit Reader(Model& model) : m_(model) {}
 
-  void read(const YAML::Node& root_node) {
-    YamlField root(root_node, "", sources_);
+  void read(const YamlField& root) {
     if (root.is_null() || (root.is_map() && root.size() == 0)) root.fail("the model is empty");
     root.check_keys({"name", "units", "gravity", "materials", "sections", "nodes", "members", "springs", "dampers",
                      "masses", "loads", "cushion_materials", "cushions", "drop", "damping", "analysis", "output"},
@@ -341,7 +341,6 @@ class Reader {
   }
 
   Model& m_;
-  SourceMap& sources_;
   std::map<std::string, Material> materials_;
   std::map<std::string, int> section_index_;
   std::map<std::string, int> cushion_material_index_;
@@ -350,15 +349,9 @@ class Reader {
 }  // namespace
 
 LoadedModel read_model_text(const std::string& text, const std::string& file_name) {
-  LoadedModel loaded{Model{}, SourceMap(file_name)};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    const SourceLocation at = e.mark.is_null() ? SourceLocation{} : SourceLocation{e.mark.line + 1, e.mark.column + 1};
-    throw InputError(format_problem(file_name, at, "", "YAML syntax error: " + e.msg));
-  }
-  Reader(loaded.model, loaded.sources).read(root);
+  auto document = std::make_shared<const YamlDocument>(YamlDocument::parse(text, file_name));
+  LoadedModel loaded{Model{}, SourceMap(file_name, document)};
+  Reader(loaded.model).read(YamlField(*document, file_name));
   try {
     validate(loaded.model);  // the same check as for a model built in code; the reader found most already
   } catch (const ModelError& e) {
@@ -367,13 +360,6 @@ LoadedModel read_model_text(const std::string& text, const std::string& file_nam
   return loaded;
 }
 
-LoadedModel read_model_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the model file");
-  return read_model_text(text.str(), path);
-}
+LoadedModel read_model_file(const std::string& path) { return read_model_text(read_text_file(path, "model file"), path); }
 
 }  // namespace dropgrid

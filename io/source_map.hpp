@@ -1,10 +1,11 @@
-// SourceMap: where each key path of a model file ("members[3].nodes", "materials.steel.E") was
-// read, so that errors found later by core/ (which knows key paths, not files) can name the
-// file and line.
+// SourceMap: where each key path of a model file ("members[3].nodes", "materials.steel.E") is
+// in the file, so that errors found later by core/ (which knows key paths, not files) can name
+// the file and line. It keeps the parsed document and looks a key path up only when an error
+// needs it.
 #pragma once
 
+#include <memory>
 #include <string>
-#include <unordered_map>
 
 #include "core/error.hpp"
 
@@ -18,12 +19,14 @@ struct SourceLocation {
 /// "FILE:LINE:COLUMN: KEY: message" (location and key left out when unknown or empty).
 std::string format_problem(const std::string& file, SourceLocation at, const std::string& key, const std::string& message);
 
+class YamlDocument;
+
 class SourceMap {
  public:
-  explicit SourceMap(std::string file = {}) : file_(std::move(file)) {}
+  explicit SourceMap(std::string file = {}, std::shared_ptr<const YamlDocument> document = {})
+      : file_(std::move(file)), document_(std::move(document)) {}
 
   const std::string& file() const { return file_; }
-  void record(const std::string& key, SourceLocation where) { locations_.emplace(key, where); }
 
   /// Location of `key`, or of its longest recorded prefix ("members[3]" for "members[3].nodes").
   SourceLocation find(const std::string& key) const;
@@ -31,10 +34,14 @@ class SourceMap {
   /// "FILE:LINE:COLUMN: KEY: message" for a problem at `key`.
   std::string format(const std::string& key, const std::string& message) const;
   std::string format(const ModelError& error) const { return format(error.key(), error.message()); }
+  /// A mechanism at the line of its node ("nodes.ID").
+  std::string format(const MechanismError& error) const {
+    return format("nodes." + std::to_string(error.node_id()), error.what());
+  }
 
  private:
   std::string file_;
-  std::unordered_map<std::string, SourceLocation> locations_;
+  std::shared_ptr<const YamlDocument> document_;
 };
 
 }  // namespace dropgrid

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <set>
-#include <sstream>
 
 namespace dropgrid {
 namespace {
@@ -15,64 +14,60 @@ std::string join(std::initializer_list<std::string_view> words) {
   return s;
 }
 
-std::string shown(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsMap()) return "a map";
-  if (n.IsSequence()) return "a list";
-  return "nothing";
-}
-
 }  // namespace
 
-YamlField::YamlField(YAML::Node node, std::string key, SourceMap& sources)
-    : node_(std::move(node)), key_(std::move(key)), sources_(&sources) {
-  sources_->record(key_, location());
+YamlField::YamlField(const YamlDocument& document, const std::string& file)
+    : doc_(&document), node_(document.root()), file_(&file) {}
+
+std::string YamlField::shown() const {
+  if (is_map()) return "a map";
+  if (is_sequence()) return "a list";
+  if (is_null()) return "nothing";
+  std::string s(1, '\'');
+  s.append(scalar()).push_back('\'');
+  return s;
 }
 
-SourceLocation YamlField::location() const {
-  const YAML::Mark m = node_.Mark();
-  if (m.is_null() || m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
-}
+SourceLocation YamlField::location() const { return doc_->location(node_); }
 
 void YamlField::fail(const std::string& message) const {
-  throw InputError(format_problem(sources_->file(), location(), key_, message));
+  throw InputError(format_problem(*file_, location(), key_, message));
 }
 
 void YamlField::require_map() const {
-  if (!node_.IsMap()) fail("expected a map of keys, got " + shown(node_));
+  if (!is_map()) fail("expected a map of keys, got " + shown());
 }
 
 void YamlField::require_sequence() const {
-  if (!node_.IsSequence()) fail("expected a list, got " + shown(node_));
+  if (!is_sequence()) fail("expected a list, got " + shown());
 }
 
 void YamlField::check_keys(std::initializer_list<std::string_view> allowed,
                            std::initializer_list<std::string_view> required) const {
   require_map();
-  std::set<std::string> seen;
-  for (const auto& kv : node_) {
-    const YAML::Node& k = kv.first;
-    const std::string name = k.IsScalar() ? k.Scalar() : std::string();
-    YamlField key_field = child(k, key_.empty() ? name : key_ + "." + name);
-    if (!k.IsScalar()) key_field.fail("a key must be a plain word");
+  std::set<std::string_view> seen;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const YamlDocument::Index k = doc_->key(node_, i);
+    const bool plain = doc_->kind(k) == YamlDocument::Kind::scalar;
+    const std::string_view name = plain ? doc_->text(k) : std::string_view();
+    const YamlField key_field = child(k, key_.empty() ? std::string(name) : key_ + "." + std::string(name));
+    if (!plain) key_field.fail("a key must be a plain word");
     bool known = false;
     for (auto a : allowed) known = known || a == name;
-    if (!known) key_field.fail("unknown key '" + name + "' (expected one of: " + join(allowed) + ")");
-    if (!seen.insert(name).second) key_field.fail("duplicate key '" + name + "'");
+    if (!known) key_field.fail("unknown key '" + std::string(name) + "' (expected one of: " + join(allowed) + ")");
+    if (!seen.insert(name).second) key_field.fail("duplicate key '" + std::string(name) + "'");
   }
   for (auto r : required)
-    if (!seen.count(std::string(r))) fail("missing required key '" + std::string(r) + "'");
+    if (!seen.count(r)) fail("missing required key '" + std::string(r) + "'");
 }
 
-bool YamlField::has(std::string_view name) const {
-  return node_.IsMap() && node_[std::string(name)].IsDefined();
-}
+bool YamlField::has(std::string_view name) const { return doc_->find(node_, name) != YamlDocument::npos; }
 
 std::optional<YamlField> YamlField::get(std::string_view name) const {
-  if (!has(name)) return std::nullopt;
+  const YamlDocument::Index v = doc_->find(node_, name);
+  if (v == YamlDocument::npos) return std::nullopt;
   const std::string n(name);
-  return child(node_[n], key_.empty() ? n : key_ + "." + n);
+  return child(v, key_.empty() ? n : key_ + "." + n);
 }
 
 YamlField YamlField::at(std::string_view name) const {
@@ -84,14 +79,17 @@ YamlField YamlField::at(std::string_view name) const {
 std::vector<std::pair<YamlField, YamlField>> YamlField::entries() const {
   require_map();
   std::vector<std::pair<YamlField, YamlField>> out;
-  std::set<std::string> seen;
-  for (const auto& kv : node_) {
-    const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-    const std::string k = key_.empty() ? name : key_ + "." + name;
-    YamlField key_field = child(kv.first, k);
-    if (!kv.first.IsScalar()) key_field.fail("a key must be a plain word or number");
-    if (!seen.insert(name).second) key_field.fail("duplicate key '" + name + "'");
-    out.emplace_back(key_field, child(kv.second, k));
+  out.reserve(size());
+  std::set<std::string_view> seen;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const YamlDocument::Index k = doc_->key(node_, i);
+    const bool plain = doc_->kind(k) == YamlDocument::Kind::scalar;
+    const std::string name = plain ? std::string(doc_->text(k)) : std::string("?");
+    std::string path = key_.empty() ? name : key_ + "." + name;
+    YamlField key_field = child(k, path);
+    if (!plain) key_field.fail("a key must be a plain word or number");
+    if (!seen.insert(doc_->text(k)).second) key_field.fail("duplicate key '" + name + "'");
+    out.emplace_back(std::move(key_field), child(doc_->value(node_, i), std::move(path)));
   }
   return out;
 }
@@ -99,15 +97,15 @@ std::vector<std::pair<YamlField, YamlField>> YamlField::entries() const {
 std::vector<YamlField> YamlField::items() const {
   require_sequence();
   std::vector<YamlField> out;
-  out.reserve(node_.size());
-  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(child(node_[i], key_ + "[" + std::to_string(i) + "]"));
+  out.reserve(size());
+  for (std::size_t i = 0; i < size(); ++i) out.push_back(child(doc_->item(node_, i), key_ + "[" + std::to_string(i) + "]"));
   return out;
 }
 
 double YamlField::number() const {
-  if (!node_.IsScalar()) fail("expected a number, got " + shown(node_));
-  const std::string& s = node_.Scalar();
-  if (node_.Tag() == "!") fail("expected a number, got the quoted string '" + s + "'");
+  if (!is_scalar() || is_null()) fail("expected a number, got " + shown());
+  const std::string s(scalar());
+  if (doc_->quoted(node_)) fail("expected a number, got the quoted string '" + s + "'");
   if (s == ".nan" || s == ".NaN" || s == ".NAN") fail("NaN is not allowed");
   if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "-.inf" || s == "-.Inf" || s == "-.INF")
     fail("infinite values are not allowed");
@@ -115,26 +113,26 @@ double YamlField::number() const {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if (s.empty() || end == begin || *end != '\0') fail("expected a number, got '" + s + "'");
+  if (end == begin || *end != '\0') fail("expected a number, got '" + s + "'");
   if (!std::isfinite(v) || errno == ERANGE) fail("'" + s + "' is not a finite number");
   return v;
 }
 
 double YamlField::positive() const {
   const double v = number();
-  if (!(v > 0)) fail("must be positive, got " + node_.Scalar());
+  if (!(v > 0)) fail("must be positive, got " + std::string(scalar()));
   return v;
 }
 
 double YamlField::nonnegative() const {
   const double v = number();
-  if (v < 0) fail("must not be negative, got " + node_.Scalar());
+  if (v < 0) fail("must not be negative, got " + std::string(scalar()));
   return v;
 }
 
 int YamlField::positive_integer(bool quoted_ok) const {
-  if (!node_.IsScalar() || (node_.Tag() == "!" && !quoted_ok)) fail("expected a positive integer, got " + shown(node_));
-  const std::string& s = node_.Scalar();
+  if (!is_scalar() || is_null() || (doc_->quoted(node_) && !quoted_ok)) fail("expected a positive integer, got " + shown());
+  const std::string s(scalar());
   std::size_t used = 0;
   long v = 0;
   try {
@@ -148,8 +146,8 @@ int YamlField::positive_integer(bool quoted_ok) const {
 }
 
 std::string YamlField::text() const {
-  if (!node_.IsScalar()) fail("expected text, got " + shown(node_));
-  return node_.Scalar();
+  if (!is_scalar() || is_null()) fail("expected text, got " + shown());
+  return std::string(scalar());
 }
 
 std::string YamlField::choice(std::initializer_list<std::string_view> words) const {
@@ -168,7 +166,5 @@ std::optional<double> YamlField::optional_nonnegative(std::string_view name) con
   if (auto f = get(name)) return f->nonnegative();
   return std::nullopt;
 }
-
-YamlField YamlField::child(const YAML::Node& n, std::string key) const { return YamlField(n, std::move(key), *sources_); }
 
 }  // namespace dropgrid

@@ -1,6 +1,6 @@
-// YamlField: a YAML node together with its key path, for reading model files with errors that
-// name the file, line, column and key. Every accessor checks type and value and throws
-// InputError with a one-line message; every visited key is recorded in the SourceMap.
+// YamlField: a node of a YamlDocument together with its key path, for reading model files with
+// errors that name the file, line, column and key. Every accessor checks type and value and
+// throws InputError with a one-line message.
 #pragma once
 
 #include <initializer_list>
@@ -10,25 +10,24 @@
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "io/input_error.hpp"
 #include "io/source_map.hpp"
+#include "io/yaml_document.hpp"
 
 namespace dropgrid {
 
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::string key, SourceMap& sources);
+  /// The root of `document`; `file` names it in errors.
+  YamlField(const YamlDocument& document, const std::string& file);
 
-  const YAML::Node& node() const { return node_; }
   const std::string& key() const { return key_; }
   SourceLocation location() const;
   [[noreturn]] void fail(const std::string& message) const;
 
-  bool is_null() const { return node_.IsNull(); }
-  bool is_map() const { return node_.IsMap(); }
-  bool is_sequence() const { return node_.IsSequence(); }
+  bool is_null() const { return doc_->is_null(node_); }
+  bool is_map() const { return doc_->kind(node_) == YamlDocument::Kind::map; }
+  bool is_sequence() const { return doc_->kind(node_) == YamlDocument::Kind::sequence; }
   void require_map() const;
   void require_sequence() const;
 
@@ -42,7 +41,7 @@ class YamlField {
   std::vector<std::pair<YamlField, YamlField>> entries() const;
   /// Items of a sequence.
   std::vector<YamlField> items() const;
-  std::size_t size() const { return node_.size(); }
+  std::size_t size() const { return doc_->size(node_); }
 
   /// A finite number (plain YAML scalar; quoted strings are not numbers).
   double number() const;
@@ -59,11 +58,17 @@ class YamlField {
   std::optional<double> optional_nonnegative(std::string_view name) const;
 
  private:
-  YamlField child(const YAML::Node& n, std::string key) const;
+  YamlField(const YamlDocument* document, YamlDocument::Index node, std::string key, const std::string* file)
+      : doc_(document), node_(node), key_(std::move(key)), file_(file) {}
+  YamlField child(YamlDocument::Index n, std::string key) const { return YamlField(doc_, n, std::move(key), file_); }
+  bool is_scalar() const { return doc_->kind(node_) == YamlDocument::Kind::scalar; }
+  std::string_view scalar() const { return doc_->text(node_); }
+  std::string shown() const;
 
-  YAML::Node node_;
+  const YamlDocument* doc_;
+  YamlDocument::Index node_;
   std::string key_;
-  SourceMap* sources_;
+  const std::string* file_;
 };
 
 }  // namespace dropgrid

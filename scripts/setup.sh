@@ -9,7 +9,7 @@ packages=(
   libsuitesparse-dev     # CHOLMOD
   libopenblas-dev        # BLAS for CHOLMOD's supernodal factorization
   libsundials-dev        # CVODE / ARKODE
-  libyaml-cpp-dev        # model files
+  libyaml-dev            # model files (libyaml's event parser)
   libspectra-dev         # shift-invert Lanczos eigen-solver
   nlohmann-json3-dev     # JSON result files
   libcli11-dev           # command-line parsing

@@ -55,7 +55,7 @@ dropgrid_cli_test(unknown_key STATUS 1 LINES 1 ABSENT modes.json
 dropgrid_cli_test(missing_file STATUS 1 LINES 1 OUTPUT "no_such_model.yaml: cannot open"
   ARGS modes no_such_model.yaml)
 dropgrid_cli_test(mechanism STATUS 1 LINES 1 ABSENT modes.json
-  OUTPUT "mechanism\\.yaml: mechanism: the massless DOF rx of node [123] is not held"
+  OUTPUT "mechanism\\.yaml:8:[0-9]+: nodes\\.[123]: mechanism: the massless DOF rx of node [123] is not held"
   ARGS modes ${cli_dir}/mechanism.yaml)
 dropgrid_cli_test(no_subcommand STATUS 106 ARGS)
 dropgrid_cli_test(help STATUS 0 OUTPUT "modes" ARGS --help)

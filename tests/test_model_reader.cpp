@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <string>
 
@@ -10,6 +12,8 @@
 #include "core/structure/structural_system.hpp"
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
+#include "io/printable.hpp"
+#include "io/text_file.hpp"
 
 namespace dropgrid {
 namespace {
@@ -144,6 +148,59 @@ TEST(ModelReader, MissingFileIsNamed) {
   }
 }
 
+// Files that are not model files are named as what they are, and nothing is read without bound.
+std::string read_error(const std::string& path, std::size_t limit = kMaxInputBytes) {
+  try {
+    read_text_file(path, "model file", limit);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(ModelReader, FolderDeviceAndOversizedFilesAreNamed) {
+  EXPECT_EQ(read_error(DROPGRID_SOURCE_DIR "/examples"), DROPGRID_SOURCE_DIR "/examples: is a folder, not a model file");
+  EXPECT_EQ(read_error("/dev/zero"), "/dev/zero: is a device, not a model file");
+  const std::string m37 = DROPGRID_SOURCE_DIR "/examples/m37/m37.yaml";
+  EXPECT_NE(read_error(m37, 100).find("above the limit of 100 bytes"), std::string::npos) << read_error(m37, 100);
+  EXPECT_EQ(read_error(m37), "accepted");
+}
+
+// A file with CR-only line ends (old Mac editors) is the same model, with the same lines in errors
+// (the table below checks a line number in such a file).
+TEST(ModelReader, CarriageReturnLineEndsReadAsLineEnds) {
+  std::string text;
+  {
+    std::ifstream in(DROPGRID_SOURCE_DIR "/examples/m37/m37.yaml");
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  std::string cr = text;
+  for (char& c : cr)
+    if (c == '\n') c = '\r';
+  const Model a = read_model_text(text).model, b = read_model_text(cr).model;
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_GT(a.nodes.size(), 2u);
+  EXPECT_EQ(a.members.size(), b.members.size());
+  EXPECT_EQ(a.masses.size(), b.masses.size());
+  EXPECT_EQ(a.cushions.size(), b.cushions.size());
+  for (std::size_t i = 0; i < a.masses.size(); ++i) EXPECT_EQ(a.masses[i].m, b.masses[i].m);
+  EXPECT_EQ(a.analysis.t_end, b.analysis.t_end);
+}
+
+// printable keeps valid text and escapes what would break a line or drive a terminal.
+TEST(Printable, EscapesControlsAndInvalidBytesOnly) {
+  EXPECT_EQ(printable("plain text, \\ and \xc3\xa9 (UTF-8)"), "plain text, \\ and \xc3\xa9 (UTF-8)");
+  EXPECT_EQ(printable(std::string("a\nb\rc\td\0e", 9)), "a\\nb\\rc\\td\\0e");
+  EXPECT_EQ(printable("\x1b[2J\x7f"), "\\x1b[2J\\x7f");
+  EXPECT_EQ(printable("\xc2\x9b" "2J"), "\\u009b2J");           // C1 CSI as UTF-8
+  EXPECT_EQ(printable("\xff\xc3(\xe2\x82"), "\\xff\\xc3(\\xe2\\x82");  // invalid, truncated
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");     // a UTF-16 surrogate is not UTF-8
+  const std::string once = printable(std::string("x\0\x1b\xff\n", 5));
+  EXPECT_EQ(printable(once), once);
+}
+
 // ---- The bad-input table -------------------------------------------------------------------
 
 const char* const kHead = "units: ips\n"                                    // 1
@@ -174,6 +231,11 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   const auto p = s.find(from);
   if (p == std::string::npos) throw std::logic_error("test setup: '" + from + "' not in text");
   return s.replace(p, from.size(), to);
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
 }
 
 std::vector<BadInput> bad_inputs() {
@@ -266,6 +328,23 @@ std::vector<BadInput> bad_inputs() {
       {"output_node_twice", head_with("output: {nodes: [1, 1]}\n"), 14, "output.nodes[1]", "listed twice"},
       {"spring_to_itself", head_with("springs:\n  - {nodes: [1, 1], k: 10}\n"), 15, "springs[0].nodes", "both ends"},
       {"json_unknown_key", "{\"units\": \"ips\",\n \"nodes\": {\"1\": [0, 0]},\n \"colour\": 1}\n", 3, "colour", "unknown key"},
+      // Issue 11: YAML that is not the model format, and text echoed into the one-line message.
+      {"yaml_tag", replace(h, "weight: 20}\n  - {node: 2", "weight: !!str 20}\n  - {node: 2"), 12, "", "YAML tags (!!str)"},
+      {"yaml_local_tag", replace(h, "E: 29.0e6", "E: !metric 29.0e6"), 3, "", "YAML tags (!metric)"},
+      {"yaml_anchor", replace(h, "{E: 29.0e6, G: 11.2e6}", "&s {E: 29.0e6, G: 11.2e6}"), 3, "", "YAML anchors (&s)"},
+      {"yaml_alias", head_with("sections2: *s\n"), 14, "", "YAML aliases (*s)"},
+      {"second_document", head_with("---\nunits: si\n"), 14, "", "a second YAML document"},
+      {"after_document_end", head_with("...\ncolour: red\n"), 15, "", "after the end of the document"},
+      {"newline_in_value", replace(h, "units: ips", "units: \"ips\\nsi\""), 1, "units", "'ips\\nsi' is not one of"},
+      {"escape_in_key", head_with("\"\\e[2J\\e[31mhi\": 1\n"), 14, "\\x1b[2J\\x1b[31mhi", "unknown key '\\x1b[2J"},
+      {"nul_escape_in_key", replace(h, "{node: 2, weight: 20}", "{\"\\0node\": 2, weight: 20}"), 13, "masses[1].\\0node",
+       "unknown key '\\0node'"},
+      {"c1_control_in_value", replace(h, "units: ips", "units: \"\\u009b2J\""), 1, "units", "'\\u009b2J' is not one of"},
+      {"raw_nul_byte", replace(h, "{node: 2, weight", std::string("{\0node: 2, weight", 17)), 13, "",
+       "not a YAML text file: control characters are not allowed (byte 0x00)"},
+      {"raw_escape_byte", head_with("\x1b[2Jx: 1\n"), 14, "", "control characters are not allowed"},
+      {"invalid_utf8", replace(h, "units: ips", "name: \xff\nunits: ips"), 1, "", "not a YAML text file: invalid leading UTF-8"},
+      {"cr_line_endings_error_line", replace_all(head_with("colour: red\n"), "\n", "\r"), 14, "colour", "unknown key 'colour'"},
   };
 }
 
@@ -278,7 +357,10 @@ TEST_P(BadModel, FailsWithOneLineNamingFileLineAndKey) {
     FAIL() << "accepted a bad model";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    for (const char ch : msg) {  // one printable line: no newline, NUL, escape or other control character
+      const auto u = static_cast<unsigned char>(ch);
+      ASSERT_TRUE(u >= 0x20 && u != 0x7f) << "control character " << int(u) << " in: " << printable(msg);
+    }
     const std::string place = c.line > 0 ? "bad.yaml:" + std::to_string(c.line) + ":" : "bad.yaml:";
     EXPECT_EQ(msg.rfind(place, 0), 0u) << msg;
     if (*c.key) {
