@@ -7,6 +7,14 @@
 
 namespace dropgrid::app {
 
+/// Exit statuses: 0 done; 1 an error (input, output, solver set-up), reported on one line; 2 a
+/// run that did not complete (a solver failure, max_steps, a state no longer finite, an energy
+/// balance error above 1e-2), its results written up to there; 130 a run stopped by SIGINT or
+/// SIGTERM, its results written up to there. CLI11 uses 105 to 113 for bad command lines.
+inline constexpr int kExitError = 1;
+inline constexpr int kExitIncomplete = 2;
+inline constexpr int kExitInterrupted = 130;
+
 struct ModesArgs {
   std::string model;
   int count = 12;

@@ -1,7 +1,10 @@
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <optional>
 
@@ -11,6 +14,7 @@
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
 #include "io/results_writer.hpp"
+#include "io/run_output.hpp"
 #include "io/vtk_series_writer.hpp"
 
 namespace dropgrid::app {
@@ -48,32 +52,81 @@ void print_summary(const Model& model, const StructuralSystem& system, const Dro
   std::printf("wrote %s/history.csv, events.csv, summary.json\n", out.c_str());
 }
 
-// A progress bar on the terminal (stderr), shown once a run has lasted a second.
-class ProgressBar {
+// Progress on stderr once a run has lasted a second: a bar on a terminal; off a terminal (a
+// pipe, a log file, a batch job) a line every 10 s, so that a run that needs millions of steps
+// says so early: each line projects the steps to t_end and warns when they exceed max_steps.
+class Progress {
  public:
-  explicit ProgressBar(double t_end) : t_end_(t_end), enabled_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
-  ~ProgressBar() {
-    if (shown_) std::fputs("\r\033[K", stderr);
+  Progress(double t_end, long max_steps)
+      : t_end_(t_end), max_steps_(max_steps), terminal_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  ~Progress() {
+    if (shown_ && terminal_) std::fputs("\r\033[K", stderr);
   }
-  void update(double t) {
-    if (!enabled_) return;
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  void update(double t, long steps) {
     const auto now = Clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return;
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < (terminal_ ? std::chrono::milliseconds(200) : std::chrono::seconds(10)))
+      return;
     last_ = now;
     shown_ = true;
     const double f = std::min(1.0, t / t_end_);
-    const int width = 40, done = static_cast<int>(f * width);
-    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  t = %.4g s\033[K", done, "########################################", width - done, "",
-                 100 * f, t);
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (terminal_) {
+      const int width = 40, done = static_cast<int>(f * width);
+      std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  t = %.4g s\033[K", done, "########################################", width - done, "",
+                   100 * f, t);
+    } else {
+      std::fprintf(stderr, "dropgrid: t = %.4g s of %.4g (%.1f%%), %ld steps, %.0f s", t, t_end_, 100 * f, steps, elapsed);
+      if (f > 0) std::fprintf(stderr, ", about %.0f s to go", elapsed * (1 - f) / f);
+      const double projected = f > 0 ? steps / f : 0;
+      if (max_steps_ > 0 && projected > max_steps_)
+        std::fprintf(stderr, "; at this rate it needs about %.2g steps, more than analysis.max_steps = %ld", projected, max_steps_);
+      std::fputc('\n', stderr);
+    }
     std::fflush(stderr);
   }
 
  private:
   using Clock = std::chrono::steady_clock;
   double t_end_;
-  bool enabled_, shown_ = false;
+  long max_steps_;
+  bool terminal_, shown_ = false;
   Clock::time_point start_, last_;
 };
+
+// SIGINT and SIGTERM during a run: the run stops after its current step and writes what it has.
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void request_stop(int) { g_stop = 1; }
+
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    g_stop = 0;
+    struct sigaction sa{};
+    sa.sa_handler = request_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  static bool requested() { return g_stop != 0; }
+
+ private:
+  struct sigaction old_int_{}, old_term_{};
+};
+
+// Bytes of history.csv: a row is t and every column, each "%.10g," (at most 18 characters).
+std::uintmax_t history_bytes(const Model& model, std::size_t columns) {
+  const double rows = std::floor(model.analysis.t_end / model.analysis.output_interval) + 2;
+  return static_cast<std::uintmax_t>(rows * static_cast<double>(columns + 1) * 18.0);
+}
 
 }  // namespace
 
@@ -93,37 +146,53 @@ int run_drop(const RunArgs& args) {
     throw InputError(loaded.sources.format(e));
   }
 
-  make_output_dir(args.out);
-  HistoryWriter history(args.out, history_columns(model));
+  RunOutput output(args.out);
+  const std::string& dir = output.staging();
+  const std::vector<std::string> columns = history_columns(model);
+  output.check_space(history_bytes(model, columns.size()), "history.csv");
+  HistoryWriter history(dir, columns);
   std::vector<PadEvent> events;
   DropObserver observer;
   observer.row = [&](double t, const std::vector<double>& row) { history.row(t, row); };
   observer.event = [&](const PadEvent& e) { events.push_back(e); };
   std::optional<VtkSeriesWriter> vtk;
   if (args.vtk) {
-    vtk.emplace(args.out, *system);
+    vtk.emplace(dir, *system);
     observer.snapshot = [&](const Snapshot& s) { vtk->write(s); };
     observer.snapshot_every = args.vtk_every;
   }
-  std::optional<ProgressBar> progress;
+  std::optional<Progress> progress;
   if (!args.quiet) {
-    progress.emplace(model.analysis.t_end);
-    observer.step = [&](double t) { progress->update(t); };
+    progress.emplace(model.analysis.t_end, model.analysis.max_steps);
+    observer.step = [&](double t, long steps) { progress->update(t, steps); };
   }
-  const DropResult result = simulate(*problem, observer);
+  const StopOnSignals signals;
+  observer.stop = &StopOnSignals::requested;
+  DropResult result;
+  try {
+    result = simulate(*problem, observer);
+  } catch (const ModelError& e) {  // settings that cannot give a solution on this model
+    throw InputError(loaded.sources.format(e));
+  }
   progress.reset();
   history.finish();
-  write_events_csv(args.out, events);
-  write_summary_json(args.out, *system, result);
+  write_events_csv(dir, events);
   if (vtk) vtk->finish();
+  write_summary_json(dir, *system, result);
+  output.commit();
   if (!args.quiet) {
     print_summary(model, *system, result, args.out);
     if (vtk) std::printf("wrote %s/vtk/drop.pvd: %zu frames, %.3g MiB\n", args.out.c_str(), vtk->frames(), vtk->bytes_written() / 1048576.0);
   }
+  for (const std::string& w : result.warnings) std::fprintf(stderr, "dropgrid: WARNING: %s\n", w.c_str());
+  if (result.interrupted) {
+    std::fprintf(stderr, "dropgrid: %s (results up to there are written, summary marked incomplete)\n", result.failure.c_str());
+    return kExitInterrupted;
+  }
   if (!result.complete) {
-    std::fprintf(stderr, "dropgrid: solver failure %s (results up to there are written, summary marked incomplete)\n",
+    std::fprintf(stderr, "dropgrid: run incomplete %s (results up to there are written, summary marked incomplete)\n",
                  result.failure.c_str());
-    return 1;
+    return kExitIncomplete;
   }
   return 0;
 }

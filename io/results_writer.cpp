@@ -1,5 +1,7 @@
 #include "io/results_writer.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -11,12 +13,6 @@
 namespace dropgrid {
 
 namespace fs = std::filesystem;
-
-void make_output_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw OutputError(dir + ": cannot create the output folder: " + ec.message());
-}
 
 HistoryWriter::HistoryWriter(const std::string& dir, const std::vector<std::string>& columns) {
   final_ = (fs::path(dir) / "history.csv").string();
@@ -40,9 +36,13 @@ HistoryWriter::~HistoryWriter() {
 }
 
 void HistoryWriter::row(double t, const std::vector<double>& values) {
-  std::fprintf(file_, "%.10g", t);
-  for (double v : values) std::fprintf(file_, ",%.10g", v);
-  std::fputc('\n', file_);
+  bool ok = std::fprintf(file_, "%.10g", t) > 0;
+  for (double v : values) ok = std::fprintf(file_, ",%.10g", v) > 0 && ok;
+  ok = std::fputc('\n', file_) != EOF && ok;
+  if (!ok) {  // a full disk shows here, within a buffer of rows: stop the run now, not at its end
+    const int error = errno;
+    throw OutputError(final_ + ": cannot write: " + std::strerror(error));
+  }
 }
 
 void HistoryWriter::finish() {
@@ -84,6 +84,8 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
                 {"newton_solver", newton_solver_name(m.analysis.newton_solver)}, {"event_window", m.analysis.event_window}};
   s["complete"] = r.complete;
   if (!r.complete) s["failure"] = r.failure;
+  if (r.interrupted) s["interrupted"] = true;
+  s["warnings"] = r.warnings;
   s["t_reached"] = r.t_reached;
   s["dofs"] = {{"active", system.dofs().n_active()}, {"mass", system.n_massed()}, {"condensed", system.n_massless()}};
   s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count}, {"restarts", r.restarts},
@@ -109,7 +111,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r) {
   s["energy"] = {{"initial", e.initial}, {"kinetic", e.kinetic}, {"strain", e.strain}, {"external_work", e.external_work},
                  {"cushion", e.cushion}, {"damping", e.damping}, {"balance_error", e.balance_error},
                  {"cushion_stored", e.cushion_stored}, {"cushion_dissipated", e.cushion_dissipated}};
-  return s.dump(1) + "\n";
+  return s.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 void write_summary_json(const std::string& dir, const StructuralSystem& system, const DropResult& result) {

@@ -29,9 +29,6 @@ class HistoryWriter {
   std::FILE* file_ = nullptr;
 };
 
-/// Creates the output folder (and parents); throws InputError when it cannot.
-void make_output_dir(const std::string& dir);
-
 void write_events_csv(const std::string& dir, const std::vector<PadEvent>& events);
 std::string summary_json(const StructuralSystem& system, const DropResult& result);
 void write_summary_json(const std::string& dir, const StructuralSystem& system, const DropResult& result);

@@ -75,8 +75,9 @@ dropgrid_add_test(test_cushion_pad test_cushion_pad.cpp)
 dropgrid_add_test(test_exact_integrator test_exact_integrator.cpp)
 dropgrid_add_test(test_properties test_properties.cpp)
 dropgrid_add_test(test_newton_solvers test_newton_solvers.cpp)
-dropgrid_cli_test(solver_failure STATUS 1 FILE out/summary.json
-  OUTPUT "solver failure at t = 0.010000 s: the run needs more than analysis.max_steps = 1000"
+dropgrid_add_test(test_run_limits test_run_limits.cpp)
+dropgrid_cli_test(solver_failure STATUS 2 FILE out/summary.json
+  OUTPUT "run incomplete at t = 0.010000 s: the run needs more than analysis.max_steps = 1000"
   ARGS run ${cli_dir}/solver_failure.yaml --out out)
 
 # --- Result files read back: ParaView series, plots, report (issue 5) -------------------------

@@ -134,6 +134,14 @@ TEST(ModelReader, JsonInputGivesTheSameModel) {
   EXPECT_EQ(m.output_nodes, (std::vector<int>{0, 1}));  // default: every node with mass
 }
 
+// A run that cannot end in reasonable time stops at a default step limit, which a file may raise.
+TEST(ModelReader, MaxStepsHasADefaultAndCanBeRaised) {
+  const std::string base = "units: ips\nnodes: {1: [0, 0]}\nmasses: [{node: 1, weight: 1}]\n";
+  EXPECT_EQ(read_model_text(base + "analysis: {t_end: 1, output_interval: 0.1}\n").model.analysis.max_steps, kDefaultMaxSteps);
+  EXPECT_EQ(read_model_text(base + "analysis: {t_end: 1, output_interval: 0.1, max_steps: 50000000}\n").model.analysis.max_steps,
+            50000000);
+}
+
 TEST(ModelReader, GravityZeroWithMassesGivenAsMass) {
   const Model m = read_model_text("units: si\ngravity: 0\nnodes: {1: [0, 0]}\nmasses: [{node: 1, mass: 2}]\n").model;
   EXPECT_EQ(m.gravity, 0.0);
@@ -344,6 +352,14 @@ std::vector<BadInput> bad_inputs() {
        "not a YAML text file: control characters are not allowed (byte 0x00)"},
       {"raw_escape_byte", head_with("\x1b[2Jx: 1\n"), 14, "", "control characters are not allowed"},
       {"invalid_utf8", replace(h, "units: ips", "name: \xff\nunits: ips"), 1, "", "not a YAML text file: invalid leading UTF-8"},
+      {"rtol_cannot_mean_a_solution", head_with("analysis: {t_end: 0.05, output_interval: 1e-4, rtol: 0.5}\n"), 14,
+       "analysis.rtol", "0.5 cannot give a solution: a tolerance of at most 0.01"},
+      {"atol_cannot_mean_a_solution", head_with("analysis: {t_end: 0.05, output_interval: 1e-4, atol: 1e300}\n"), 14,
+       "analysis.atol", "1e+300 cannot give a solution"},
+      {"history_rows_overflow", head_with("analysis: {t_end: 0.03, output_interval: 1e-300}\n"), 14,
+       "analysis.output_interval", "gives 3e+298 history rows, above the limit of 1e+07"},
+      {"history_rows_fill_a_disk", head_with("analysis: {t_end: 0.03, output_interval: 1e-20}\n"), 14,
+       "analysis.output_interval", "gives 3e+18 history rows"},
       {"cr_line_endings_error_line", replace_all(head_with("colour: red\n"), "\n", "\r"), 14, "colour", "unknown key 'colour'"},
   };
 }

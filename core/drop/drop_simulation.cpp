@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
 #include "core/drop/event_window.hpp"
+#include "core/number_text.hpp"
+#include "core/drop/integration_limits.hpp"
 #include "core/error.hpp"
 #include "core/ode/exact_integrator.hpp"
 #include "core/ode/regula_falsi.hpp"
@@ -30,6 +33,7 @@ std::vector<std::string> history_columns(const Model& model) {
 }
 
 namespace {
+
 
 // The history rows' times: exact multiples of the output interval, the last one t_end.
 class RowClock {
@@ -74,12 +78,21 @@ class DropRun {
 
   DropResult run() {
     const auto wall_start = std::chrono::steady_clock::now();
+    check_integration_settings(problem_);
     start();
     std::unique_ptr<Stepper> stepper;
     try {
       stepper = make_stepper();
       EventWindow window(problem_, *stepper, an_.event_window, an_.t_end);
-      while (t_ < an_.t_end - eps_t_) advance(*stepper, window);
+      while (t_ < an_.t_end - eps_t_) {
+        advance(*stepper, window);
+        if (observer_.stop && observer_.stop()) {
+          result_.complete = false;
+          result_.interrupted = true;
+          result_.failure = "interrupted at t = " + std::to_string(t_) + " s";
+          break;
+        }
+      }
     } catch (const SolverError& e) {
       result_.complete = false;
       result_.failure = "at t = " + std::to_string(t_) + " s: " + e.what();
@@ -119,6 +132,8 @@ class DropRun {
     y0_ = y_;
     yd0_ = ydot_;
     const StepResult r = integ.step(t_, y_);
+    if (!y_.allFinite())
+      throw SolverError("the solution is no longer finite (NaN or infinite values): the integration is unstable");
     std::vector<int> found = window.roots_to_apply(r, t_);
     bool inside = r == StepResult::root;  // a root inside the step: t_hi brackets it
     double t_hi = inside ? integ.internal_time() : t_;
@@ -126,7 +141,7 @@ class DropRun {
     const bool change = !found.empty();
     emit_rows_inside(integ, t_prev, change);
     sample_step(integ, t_prev);
-    if (observer_.step) observer_.step(t_);
+    if (observer_.step) observer_.step(t_, integ.stats().steps);
     if (change) {
       g_end_valid_ = false;
       restart_at_event(integ, inside && integ.refines_roots() ? refine_root(integ, t_prev, t_hi, found) : found);
@@ -321,6 +336,16 @@ class DropRun {
     const double divisor = en.initial > 0 ? en.initial : std::abs(en.external_work);
     const double imbalance = en.initial + en.external_work - en.kinetic - en.strain - en.cushion - en.damping;
     en.balance_error = divisor > 0 ? std::abs(imbalance) / divisor : std::abs(imbalance);
+    if (!std::isfinite(en.balance_error) || en.balance_error > kEnergyFailure) {
+      if (result_.complete) {
+        result_.complete = false;
+        result_.failure = "the energy balance error " + short_number(en.balance_error) + " is above " + short_number(kEnergyFailure) +
+                          ": the motion was not resolved (tighten rtol and atol, or use integrator exact or erk)";
+      }
+    } else if (en.balance_error > kEnergyWarning) {
+      result_.warnings.push_back("the energy balance error " + short_number(en.balance_error) + " is above " +
+                                 short_number(kEnergyWarning) + ": the motion may not be resolved (tighten rtol and atol)");
+    }
     result_.nodes = track_.nodes();
     result_.pads = pads;
     result_.members = track_.members();

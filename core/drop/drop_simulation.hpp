@@ -5,7 +5,11 @@
 // every output row and every event instant).
 //
 // A solver failure does not throw: the result says `complete = false`, with the time reached and
-// the reason, and the history stays as far as it got.
+// the reason, and the history stays as far as it got. So do a state that is no longer finite
+// (NaN or infinite), a stop the observer asks for (an interrupt), and an energy balance error
+// above kEnergyFailure at the end (the motion was not resolved); above kEnergyWarning the run is
+// complete with a warning. Settings that cannot give a solution (rk4 beyond its stability
+// limit: core/drop/integration_limits.hpp) throw ModelError before the run starts.
 #pragma once
 
 #include <functional>
@@ -24,9 +28,17 @@ struct EnergySummary {
   double cushion_stored = 0, cushion_dissipated = 0;  // cushion = stored + dissipated
 };
 
+/// Energy balance errors (relative to the initial energy) that make a run suspect, and wrong.
+/// Every integrator at its default tolerance closes the examples and the property tests' random
+/// models to below 1e-5; exact closes them to round-off.
+inline constexpr double kEnergyWarning = 1e-4;
+inline constexpr double kEnergyFailure = 1e-2;
+
 struct DropResult {
   bool complete = true;
+  bool interrupted = false;  // stopped because the observer asked (not complete either)
   std::string failure;  // reason when not complete
+  std::vector<std::string> warnings;  // a complete run's doubts (energy balance)
   double t_reached = 0;
   IntegratorStats stats;
   std::size_t events_count = 0;
@@ -42,7 +54,8 @@ struct DropResult {
 struct DropObserver {
   std::function<void(double t, const std::vector<double>& row)> row;  // values in history_columns order
   std::function<void(const PadEvent&)> event;
-  std::function<void(double t)> step;  // after every integrator step (e.g. a progress bar)
+  std::function<void(double t, long steps)> step;  // after every integrator step (e.g. a progress bar)
+  std::function<bool()> stop;  // polled after every step: true stops the run (an interrupt)
   std::function<void(const Snapshot&)> snapshot;  // at history rows k with k % snapshot_every == 0
   long snapshot_every = 1;
 };

@@ -88,6 +88,15 @@ struct Damping {
   std::optional<double> ratio, f1, f2;  // the form the user gave, if any
 };
 
+/// Limits of the settings that can mean a solution (validate() refuses the rest): tolerances above
+/// kMaxTolerance give an error as large as the motion itself; more than kMaxHistoryRows rows
+/// (t_end / output_interval) is a history of gigabytes; kDefaultMaxSteps stops a run that
+/// cannot end in reasonable time (a model far stiffer than intended) unless analysis.max_steps
+/// says otherwise.
+inline constexpr double kMaxTolerance = 1e-2;
+inline constexpr double kMaxHistoryRows = 1e7;
+inline constexpr long kDefaultMaxSteps = 1'000'000;
+
 struct Analysis {
   bool given = false;
   double t_end = 0;
@@ -97,7 +106,7 @@ struct Analysis {
   double atol = 1e-10;
   std::optional<double> h;
   CushionLaw cushion_law = CushionLaw::report;
-  long max_steps = 0;  // integrator steps allowed in all (0 = no limit); dropgrid's extension
+  long max_steps = kDefaultMaxSteps;  // integrator steps allowed in all (0 = no limit); dropgrid's extension
   NewtonSolver newton_solver = NewtonSolver::automatic;  // dropgrid's extension
   double event_window = 0;  // s; stops this soon after an event join it (dropgrid's extension)
 };

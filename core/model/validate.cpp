@@ -1,10 +1,12 @@
 #include "core/model/validate.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <unordered_set>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 
 namespace dropgrid {
 namespace {
@@ -18,6 +20,7 @@ std::string shown(double v) {
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;
 }
+
 
 // Checks of one value at one key.
 void finite(const std::string& key, double v) {
@@ -202,6 +205,15 @@ class Validator {
     if (a.output_interval > a.t_end) throw ModelError("analysis.output_interval", "output_interval is longer than t_end");
     positive("analysis.rtol", a.rtol);
     positive("analysis.atol", a.atol);
+    for (const auto& [key, value] : {std::pair{"analysis.rtol", a.rtol}, std::pair{"analysis.atol", a.atol}})
+      if (value > kMaxTolerance)
+        throw ModelError(key, short_number(value) + " cannot give a solution: a tolerance of at most " + short_number(kMaxTolerance) +
+                                  " is needed (the default is " + short_number(Analysis{}.rtol) + " relative, " +
+                                  short_number(Analysis{}.atol) + " absolute)");
+    if (a.t_end / a.output_interval > kMaxHistoryRows)
+      throw ModelError("analysis.output_interval", short_number(a.output_interval) + " s gives " + short_number(a.t_end / a.output_interval) +
+                                                       " history rows, above the limit of " + short_number(kMaxHistoryRows) +
+                                                       " (t_end / output_interval)");
     if (a.h) positive("analysis.h", *a.h);
     if (a.integrator == Integrator::rk4 && !a.h) throw ModelError("analysis", "integrator rk4 needs the step h");
     if (a.max_steps < 0) throw ModelError("analysis.max_steps", "must not be negative");

@@ -222,7 +222,8 @@ double ExactIntegrator::polish(double lo, double tr, const std::vector<std::size
 
 StepResult ExactIntegrator::step(double& t, Vector& y) {
   if (options_.max_steps > 0 && stats_.steps >= options_.max_steps)
-    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(options_.max_steps) + " steps");
+    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(options_.max_steps) +
+                      " steps (raise analysis.max_steps to let it go on)");
   const double t0 = t_;
   double t1 = std::min(t0 + h_, t_stop_);
   if (t_stop_ - t1 < 1e-12 * std::max(1.0, std::abs(t_stop_))) t1 = t_stop_;

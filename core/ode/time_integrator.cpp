@@ -338,7 +338,8 @@ bool TimeIntegrator::integrate_to(double t0, const Vector& y0, double t1, Vector
 
 StepResult TimeIntegrator::step(double& t, Vector& y) {
   if (impl_->options.max_steps > 0 && stats().steps >= impl_->options.max_steps)
-    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(impl_->options.max_steps) + " steps");
+    throw SolverError("the run needs more than analysis.max_steps = " + std::to_string(impl_->options.max_steps) +
+                      " steps (raise analysis.max_steps to let it go on)");
   realtype tr = 0;
   const int flag = impl_->cvode ? CVode(impl_->mem, impl_->options.t_stop, impl_->y, &tr, CV_ONE_STEP)
                                 : ERKStepEvolve(impl_->mem, impl_->options.t_stop, impl_->y, &tr, ARK_ONE_STEP);

@@ -1,6 +1,7 @@
 #include "core/structure/modal_analysis.hpp"
 
 #include <Spectra/SymEigsShiftSolver.h>
+#include <Spectra/SymEigsSolver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +123,48 @@ ModalResult compute_modes(StructuralSystem& system, const ModalOptions& options)
   r.operator_applications = op.applications();
   finish(system, lambda, phi, scale, r);
   return r;
+}
+
+namespace {
+
+// C x = M*^-1/2 K* M*^-1/2 x for Spectra, K* applied by the condensation.
+class CondensedOperator {
+ public:
+  using Scalar = double;
+  CondensedOperator(CondensedStiffness& k, const Vector& inv_sqrt_m) : k_(&k), inv_sqrt_m_(inv_sqrt_m), work_(inv_sqrt_m.size()) {}
+  Eigen::Index rows() const { return inv_sqrt_m_.size(); }
+  Eigen::Index cols() const { return inv_sqrt_m_.size(); }
+  void perform_op(const double* x, double* y) const {
+    for (Eigen::Index i = 0; i < work_.size(); ++i) work_(i) = inv_sqrt_m_(i) * x[i];
+    k_->apply(work_.data(), y);
+    for (Eigen::Index i = 0; i < work_.size(); ++i) y[i] *= inv_sqrt_m_(i);
+  }
+
+ private:
+  CondensedStiffness* k_;
+  const Vector& inv_sqrt_m_;
+  mutable Vector work_;
+};
+
+}  // namespace
+
+double highest_omega2(StructuralSystem& system) {
+  const Vector inv_sqrt_m = system.condensed_mass().cwiseSqrt().cwiseInverse();
+  const auto n1 = static_cast<Eigen::Index>(inv_sqrt_m.size());
+  if (n1 == 0) return 0;
+  if (n1 <= 200) {
+    const Eigen::MatrixXd kstar = dense_condensed_stiffness(system.condensed().blocks());
+    const Eigen::MatrixXd c = inv_sqrt_m.asDiagonal() * kstar * inv_sqrt_m.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
+    if (eig.info() != Eigen::Success) throw SolverError("the dense eigen-solver did not converge for the highest frequency");
+    return std::max(0.0, eig.eigenvalues()(n1 - 1));
+  }
+  CondensedOperator op(system.condensed(), inv_sqrt_m);
+  Spectra::SymEigsSolver<CondensedOperator> eigs(op, 1, std::min<Eigen::Index>(n1, 20));
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-6);
+  if (eigs.info() != Spectra::CompInfo::Successful) throw SolverError("Lanczos did not converge for the highest frequency");
+  return std::max(0.0, eigs.eigenvalues()(0));
 }
 
 }  // namespace dropgrid

@@ -47,4 +47,9 @@ inline constexpr double kRigidTolerance = 1e-12;
 
 ModalResult compute_modes(StructuralSystem& system, const ModalOptions& options = {});
 
+/// The largest ω² of K* φ = ω² M* φ: the free structure's highest natural frequency, squared
+/// (rad²/s²). Dense for small models; above that Lanczos (Spectra) on C applied without K*
+/// (K* x by the condensation), to a relative 1e-6: a Ritz value, from below.
+double highest_omega2(StructuralSystem& system);
+
 }  // namespace dropgrid
