@@ -76,6 +76,7 @@ dropgrid_add_test(test_exact_integrator test_exact_integrator.cpp)
 dropgrid_add_test(test_properties test_properties.cpp)
 dropgrid_add_test(test_newton_solvers test_newton_solvers.cpp)
 dropgrid_add_test(test_run_limits test_run_limits.cpp)
+dropgrid_add_test(test_threads test_threads.cpp)
 dropgrid_add_test(test_result_folder test_result_folder.cpp)  # runs the program itself
 target_compile_definitions(test_result_folder PRIVATE DROPGRID_BINARY="$<TARGET_FILE:dropgrid>")
 add_dependencies(test_result_folder dropgrid)

@@ -10,7 +10,6 @@
 
 #include "core/error.hpp"
 #include "core/linalg/blas_threads.hpp"
-#include "core/linalg/parallel.hpp"
 #include "core/linalg/supernodal_solve.hpp"
 
 namespace dropgrid {
@@ -148,7 +147,12 @@ FactorResult SparseCholesky::factorize(const SparseMatrix& lower) {
   }
   cholmod_sparse a = view_lower(lower);
   {
-    const BlasThreadScope threaded_blas(max_threads());  // BLAS-3 on supernodes: threads pay
+    // BLAS on one thread: OpenBLAS's threaded dpotrf and updates round differently from its
+    // serial ones, so a factor (and every result after it) changed with the thread count
+    // (issue 11: every file of a 60 x 60 drop differed from 1 to 2 threads). The threads did not
+    // pay on 2 cores: BM_AnalyzeFactor/300 took 583, 580, 693 ms serial against 548, 590,
+    // 586 ms threaded, alternating in one run.
+    const BlasThreadScope serial_blas(1);
     cholmod_factorize(&a, impl_->factor, &impl_->common);
   }
   impl_->check("factorization");
