@@ -59,6 +59,10 @@ dropgrid_cli_test(mechanism STATUS 1 LINES 1 ABSENT modes.json
   ARGS modes ${cli_dir}/mechanism.yaml)
 dropgrid_cli_test(no_subcommand STATUS 106 ARGS)
 dropgrid_cli_test(help STATUS 0 OUTPUT "modes" ARGS --help)
+dropgrid_cli_test(folder_as_model STATUS 1 LINES 1 OUTPUT "cli: is a folder, not a model file" ARGS modes ${cli_dir})
+dropgrid_cli_test(rk4_unstable STATUS 1 LINES 1 ABSENT out/summary.json
+  OUTPUT "rk4_unstable\\.yaml:[0-9]+:[0-9]+: analysis\\.h: rk4 with h = 0\\.001 s is unstable on this model: its highest natural frequency is 139[0-9] Hz"
+  ARGS run ${cli_dir}/rk4_unstable.yaml --out out)
 
 # The installed CMake package works from another project (not for sanitized builds, whose static
 # libraries need the sanitizer runtime in the consumer too).
@@ -77,9 +81,13 @@ dropgrid_add_test(test_properties test_properties.cpp)
 dropgrid_add_test(test_newton_solvers test_newton_solvers.cpp)
 dropgrid_add_test(test_run_limits test_run_limits.cpp)
 dropgrid_add_test(test_threads test_threads.cpp)
+add_subdirectory(fuzz)
 dropgrid_add_test(test_result_folder test_result_folder.cpp)  # runs the program itself
 target_compile_definitions(test_result_folder PRIVATE DROPGRID_BINARY="$<TARGET_FILE:dropgrid>")
 add_dependencies(test_result_folder dropgrid)
+dropgrid_cli_test(stiff_model_says_so_early STATUS 2 FILE out/summary.json
+  OUTPUT "at this rate it needs about [0-9.e+]+ steps, more than analysis.max_steps = 1000000.*raise analysis.max_steps"
+  ARGS run ${cli_dir}/stiff_m37.yaml --out out)
 dropgrid_cli_test(solver_failure STATUS 2 FILE out/summary.json
   OUTPUT "run incomplete at t = 0.010000 s: the run needs more than analysis.max_steps = 1000"
   ARGS run ${cli_dir}/solver_failure.yaml --out out)
