@@ -7,12 +7,15 @@
 
 namespace dropgrid::app {
 
-/// Exit statuses: 0 done; 1 an error (input, output, solver set-up), reported on one line; 2 a
-/// run that did not complete (a solver failure, max_steps, a state no longer finite, an energy
-/// balance error above 1e-2), its results written up to there; 130 a run stopped by SIGINT or
+/// Exit statuses: 0 done; 1 any other error (an output folder or file that cannot be written,
+/// a full disk, an internal error); 2 bad input (a model file, a run folder, an option value),
+/// reported on one line; 3 the solver: a run that did not complete (a solver failure,
+/// max_steps, a state no longer finite, an energy balance error above 1e-2), its results
+/// written up to there, or a solver that failed before a run; 130 a run stopped by SIGINT or
 /// SIGTERM, its results written up to there. CLI11 uses 105 to 113 for bad command lines.
 inline constexpr int kExitError = 1;
-inline constexpr int kExitIncomplete = 2;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitSolver = 3;
 inline constexpr int kExitInterrupted = 130;
 
 struct ModesArgs {

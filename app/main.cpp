@@ -175,16 +175,16 @@ int main(int argc, char** argv) {
     if (*platform_cmd) return app::run_generate_platform(gen);
   } catch (const InputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", printable(e.what()).c_str());
-    return 1;
+    return app::kExitBadInput;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "dropgrid: error: %s\n", printable(e.what()).c_str());
-    return 1;
+    return app::kExitError;
   } catch (const SolverError& e) {
     std::fprintf(stderr, "dropgrid: solver error: %s\n", printable(e.what()).c_str());
-    return 1;
+    return app::kExitSolver;
   } catch (const std::exception& e) {  // a UsageError or std::bad_alloc: dropgrid's fault or the machine's
     std::fprintf(stderr, "dropgrid: internal error: %s\n", printable(e.what()).c_str());
-    return 1;
+    return app::kExitError;
   }
   return 0;
 }

@@ -192,7 +192,7 @@ int run_drop(const RunArgs& args) {
   if (!result.complete) {
     std::fprintf(stderr, "dropgrid: run incomplete %s (results up to there are written, summary marked incomplete)\n",
                  result.failure.c_str());
-    return kExitIncomplete;
+    return kExitSolver;
   }
   return 0;
 }

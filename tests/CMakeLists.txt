@@ -49,18 +49,18 @@ function(dropgrid_cli_test name)
 endfunction()
 
 set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-dropgrid_cli_test(unknown_key STATUS 1 LINES 1 ABSENT modes.json
+dropgrid_cli_test(unknown_key STATUS 2 LINES 1 ABSENT modes.json
   OUTPUT "bad_unknown_key.yaml:3:1: colour: unknown key 'colour'"
   ARGS modes ${cli_dir}/bad_unknown_key.yaml)
-dropgrid_cli_test(missing_file STATUS 1 LINES 1 OUTPUT "no_such_model.yaml: cannot open"
+dropgrid_cli_test(missing_file STATUS 2 LINES 1 OUTPUT "no_such_model.yaml: cannot open"
   ARGS modes no_such_model.yaml)
-dropgrid_cli_test(mechanism STATUS 1 LINES 1 ABSENT modes.json
+dropgrid_cli_test(mechanism STATUS 2 LINES 1 ABSENT modes.json
   OUTPUT "mechanism\\.yaml:8:[0-9]+: nodes\\.[123]: mechanism: the massless DOF rx of node [123] is not held"
   ARGS modes ${cli_dir}/mechanism.yaml)
 dropgrid_cli_test(no_subcommand STATUS 106 ARGS)
 dropgrid_cli_test(help STATUS 0 OUTPUT "modes" ARGS --help)
-dropgrid_cli_test(folder_as_model STATUS 1 LINES 1 OUTPUT "cli: is a folder, not a model file" ARGS modes ${cli_dir})
-dropgrid_cli_test(rk4_unstable STATUS 1 LINES 1 ABSENT out/summary.json
+dropgrid_cli_test(folder_as_model STATUS 2 LINES 1 OUTPUT "cli: is a folder, not a model file" ARGS modes ${cli_dir})
+dropgrid_cli_test(rk4_unstable STATUS 2 LINES 1 ABSENT out/summary.json
   OUTPUT "rk4_unstable\\.yaml:[0-9]+:[0-9]+: analysis\\.h: rk4 with h = 0\\.001 s is unstable on this model: its highest natural frequency is 139[0-9] Hz"
   ARGS run ${cli_dir}/rk4_unstable.yaml --out out)
 
@@ -85,10 +85,10 @@ add_subdirectory(fuzz)
 dropgrid_add_test(test_result_folder test_result_folder.cpp)  # runs the program itself
 target_compile_definitions(test_result_folder PRIVATE DROPGRID_BINARY="$<TARGET_FILE:dropgrid>")
 add_dependencies(test_result_folder dropgrid)
-dropgrid_cli_test(stiff_model_says_so_early STATUS 2 FILE out/summary.json
+dropgrid_cli_test(stiff_model_says_so_early STATUS 3 FILE out/summary.json
   OUTPUT "at this rate it needs about [0-9.e+]+ steps, more than analysis.max_steps = 1000000.*raise analysis.max_steps"
   ARGS run ${cli_dir}/stiff_m37.yaml --out out)
-dropgrid_cli_test(solver_failure STATUS 2 FILE out/summary.json
+dropgrid_cli_test(solver_failure STATUS 3 FILE out/summary.json
   OUTPUT "run incomplete at t = 0.010000 s: the run needs more than analysis.max_steps = 1000"
   ARGS run ${cli_dir}/solver_failure.yaml --out out)
 
@@ -134,21 +134,21 @@ set_tests_properties(results.plots PROPERTIES FIXTURES_REQUIRED "run_m37;run_m37
 set_tests_properties(results.report PROPERTIES FIXTURES_REQUIRED run_m37)
 
 # Bad input to plot and report: one line, non-zero exit, nothing written.
-dropgrid_cli_test(plot_no_history STATUS 1 LINES 1 ABSENT plot_a.png
+dropgrid_cli_test(plot_no_history STATUS 2 LINES 1 ABSENT plot_a.png
   OUTPUT "history\\.csv: no such file" ARGS plot .)
-dropgrid_cli_test(plot_unknown_node STATUS 1 LINES 1 ABSENT out.png
+dropgrid_cli_test(plot_unknown_node STATUS 2 LINES 1 ABSENT out.png
   OUTPUT "m37/history\\.csv: node 99 is not in the history \\(output nodes: 1, 5, 2, 6, 13, 14\\)"
   ARGS plot ${results_dir}/m37 --nodes 1,99 -o out.png)
-dropgrid_cli_test(plot_unknown_pad STATUS 1 LINES 1 ABSENT out.png
+dropgrid_cli_test(plot_unknown_pad STATUS 2 LINES 1 ABSENT out.png
   OUTPUT "m37/history\\.csv: no pad on node 2 \\(pads: 1, 3, 4, 13, 14\\)"
   ARGS plot ${results_dir}/m37 --quantity crush --nodes 2 -o out.png)
-dropgrid_cli_test(plot_unknown_quantity STATUS 1 LINES 1 ABSENT out.png
+dropgrid_cli_test(plot_unknown_quantity STATUS 2 LINES 1 ABSENT out.png
   OUTPUT "--quantity: unknown quantity 'jerk' \\(expected w, v, a, force or crush\\)"
   ARGS plot ${results_dir}/m37 --quantity jerk -o out.png)
-dropgrid_cli_test(plot_bad_format STATUS 1 LINES 1 ABSENT out.pdf
+dropgrid_cli_test(plot_bad_format STATUS 2 LINES 1 ABSENT out.pdf
   OUTPUT "out\\.pdf: unknown picture format '\\.pdf' \\(use \\.png or \\.svg\\)"
   ARGS plot ${results_dir}/m37 -o out.pdf)
-dropgrid_cli_test(report_no_history STATUS 1 LINES 1 ABSENT report.html
+dropgrid_cli_test(report_no_history STATUS 2 LINES 1 ABSENT report.html
   OUTPUT "history\\.csv: no such file" ARGS report . -o report.html)
 set_tests_properties(cli.plot_unknown_node cli.plot_unknown_pad cli.plot_unknown_quantity cli.plot_bad_format
                      PROPERTIES FIXTURES_REQUIRED run_m37)
@@ -156,10 +156,10 @@ set_tests_properties(cli.plot_unknown_node cli.plot_unknown_pad cli.plot_unknown
 # dropgrid generate: a generated file runs; bad options are one-line errors.
 dropgrid_cli_test(generate_grid STATUS 0 FILE grid.yaml OUTPUT "wrote grid\\.yaml: 80 nodes, 142 members, 6 pads"
   ARGS generate grid --nx 10 --ny 8 -o grid.yaml)
-dropgrid_cli_test(generate_ladder_station STATUS 1 LINES 1 ABSENT truck.yaml
+dropgrid_cli_test(generate_ladder_station STATUS 2 LINES 1 ABSENT truck.yaml
   OUTPUT "generate ladder: every station must lie on the rails"
   ARGS generate ladder --rear-axle 400 -o truck.yaml)
-dropgrid_cli_test(generate_ladder_law STATUS 1 LINES 1 ABSENT truck.yaml
+dropgrid_cli_test(generate_ladder_law STATUS 2 LINES 1 ABSENT truck.yaml
   OUTPUT "--law elastic_plastic needs honeycomb pads"
   ARGS generate ladder --law elastic_plastic -o truck.yaml)
 
