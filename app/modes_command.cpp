@@ -24,9 +24,9 @@ int run_modes(const ModesArgs& args) {
   try {
     system.emplace(model, SystemOptions{parse_ordering(args.ordering)});
   } catch (const ModelError& e) {
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   } catch (const MechanismError& e) {
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   }
   const ModalResult modes = compute_modes(*system, options);
 

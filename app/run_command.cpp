@@ -133,7 +133,7 @@ std::uintmax_t history_bytes(const Model& model, std::size_t columns) {
 int run_drop(const RunArgs& args) {
   LoadedModel loaded = read_model_file(args.model);
   const Model& model = loaded.model;
-  if (!model.analysis.given) throw InputError(loaded.sources.format("analysis", "a run needs analysis with t_end and output_interval"));
+  if (!model.analysis.given) throw loaded.sources.error("analysis", "a run needs analysis with t_end and output_interval");
 
   std::optional<StructuralSystem> system;
   std::optional<DropProblem> problem;
@@ -141,9 +141,9 @@ int run_drop(const RunArgs& args) {
     system.emplace(model, SystemOptions{parse_ordering(args.ordering)});
     problem.emplace(*system);
   } catch (const ModelError& e) {
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   } catch (const MechanismError& e) {
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   }
 
   RunOutput output(args.out);
@@ -172,7 +172,7 @@ int run_drop(const RunArgs& args) {
   try {
     result = simulate(*problem, observer);
   } catch (const ModelError& e) {  // settings that cannot give a solution on this model
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   }
   progress.reset();
   history.finish();

@@ -355,7 +355,7 @@ LoadedModel read_model_text(const std::string& text, const std::string& file_nam
   try {
     validate(loaded.model);  // the same check as for a model built in code; the reader found most already
   } catch (const ModelError& e) {
-    throw InputError(loaded.sources.format(e));
+    throw loaded.sources.error(e);
   }
   return loaded;
 }

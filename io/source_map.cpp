@@ -61,4 +61,8 @@ std::string format_problem(const std::string& file, SourceLocation at, const std
   return printable(s + message);
 }
 
+InputError input_error(const std::string& file, SourceLocation at, const std::string& key, const std::string& message) {
+  return InputError(format_problem(file, at, key, message), file, at.line, at.column, key, message);
+}
+
 }  // namespace dropgrid

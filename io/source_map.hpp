@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/input_error.hpp"
 
 namespace dropgrid {
 
@@ -16,8 +17,10 @@ struct SourceLocation {
   int column = 0;  // 1-based
 };
 
-/// "FILE:LINE:COLUMN: KEY: message" (location and key left out when unknown or empty).
+/// "FILE:LINE:COLUMN: KEY: message" (location and key left out when unknown or empty), printable.
 std::string format_problem(const std::string& file, SourceLocation at, const std::string& key, const std::string& message);
+/// The InputError of that line, with its parts.
+InputError input_error(const std::string& file, SourceLocation at, const std::string& key, const std::string& message);
 
 class YamlDocument;
 
@@ -35,11 +38,18 @@ class SourceMap {
   std::string format(const std::string& key, const std::string& message) const;
   std::string format(const ModelError& error) const { return format(error.key(), error.message()); }
   /// A mechanism at the line of its node ("nodes.ID").
-  std::string format(const MechanismError& error) const {
-    return format("nodes." + std::to_string(error.node_id()), error.what());
-  }
+  std::string format(const MechanismError& error) const { return format(node_key(error), error.what()); }
+  /// The same as InputErrors, to throw.
+  InputError error(const std::string& key, const std::string& message) const { return input_error(file_, find(key), key, message); }
+  InputError error(const ModelError& e) const { return error(e.key(), e.message()); }
+  InputError error(const MechanismError& e) const { return error(node_key(e), e.what()); }
+
+  /// The parsed document (null for a map made without one).
+  const std::shared_ptr<const YamlDocument>& document() const { return document_; }
 
  private:
+  static std::string node_key(const MechanismError& e) { return "nodes." + std::to_string(e.node_id()); }
+
   std::string file_;
   std::shared_ptr<const YamlDocument> document_;
 };

@@ -23,7 +23,7 @@ std::string limit_text(std::size_t bytes) {
 
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
   const std::string name = printable(path);
-  auto fail = [&](const std::string& message) -> std::string { throw InputError(name + ": " + message); };
+  auto fail = [&](const std::string& message) -> std::string { throw InputError(name + ": " + message, path, 0, 0, "", message); };
   struct stat info{};
   if (::stat(path.c_str(), &info) != 0) fail("cannot open the " + what + ": " + std::strerror(errno));
   if (S_ISDIR(info.st_mode)) fail("is a folder, not a " + what);

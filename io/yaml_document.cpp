@@ -96,7 +96,7 @@ class YamlBuilder {
   };
 
   [[noreturn]] void fail(SourceLocation at, const std::string& message) const {
-    throw InputError(format_problem(file_, at, "", message));
+    throw input_error(file_, at, "", message);
   }
 
   void refuse(SourceLocation at, const yaml_char_t* anchor, const yaml_char_t* tag) const {

@@ -31,7 +31,7 @@ std::string YamlField::shown() const {
 SourceLocation YamlField::location() const { return doc_->location(node_); }
 
 void YamlField::fail(const std::string& message) const {
-  throw InputError(format_problem(*file_, location(), key_, message));
+  throw input_error(*file_, location(), key_, message);
 }
 
 void YamlField::require_map() const {
