@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/output_error.hpp"
+#include "io/run_output.hpp"
 
 namespace dropgrid {
 
@@ -35,9 +36,9 @@ HistoryWriter::~HistoryWriter() {
   }
 }
 
-void HistoryWriter::row(double t, const std::vector<double>& values) {
+void HistoryWriter::row(double t, const double* values, std::size_t count) {
   bool ok = std::fprintf(file_, "%.10g", t) > 0;
-  for (double v : values) ok = std::fprintf(file_, ",%.10g", v) > 0 && ok;
+  for (std::size_t i = 0; i < count; ++i) ok = std::fprintf(file_, ",%.10g", values[i]) > 0 && ok;
   ok = std::fputc('\n', file_) != EOF && ok;
   if (!ok) {  // a full disk shows here, within a buffer of rows: stop the run now, not at its end
     const int error = errno;
@@ -66,6 +67,20 @@ void write_events_csv(const std::string& dir, const std::vector<PadEvent>& event
     text += line;
   }
   write_file_atomically((fs::path(dir) / "events.csv").string(), text);
+}
+
+void write_run_folder(const std::string& dir, const std::vector<std::string>& columns, const double* rows, std::size_t n_rows,
+                      const std::vector<PadEvent>& events, const std::string& summary) {
+  RunOutput output(dir);
+  {
+    HistoryWriter history(output.staging(), columns);
+    const std::size_t width = columns.size() + 1;
+    for (std::size_t r = 0; r < n_rows; ++r) history.row(rows[r * width], rows + r * width + 1, columns.size());
+    history.finish();
+  }
+  write_events_csv(output.staging(), events);
+  write_file_atomically((fs::path(output.staging()) / "summary.json").string(), summary);
+  output.commit();
 }
 
 std::string summary_json(const StructuralSystem& system, const DropResult& r) {

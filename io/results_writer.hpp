@@ -20,7 +20,8 @@ class HistoryWriter {
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
 
-  void row(double t, const std::vector<double>& values);
+  void row(double t, const std::vector<double>& values) { row(t, values.data(), values.size()); }
+  void row(double t, const double* values, std::size_t count);
   /// Flushes and renames to history.csv.
   void finish();
 
@@ -30,6 +31,11 @@ class HistoryWriter {
 };
 
 void write_events_csv(const std::string& dir, const std::vector<PadEvent>& events);
+/// A whole run folder (as RunOutput: the earlier results cleared, the set moved into place)
+/// from results held in memory: `rows` holds n_rows rows of t and the columns, one after
+/// another. The files are those `dropgrid run` streams, written by the same writers.
+void write_run_folder(const std::string& dir, const std::vector<std::string>& columns, const double* rows, std::size_t n_rows,
+                      const std::vector<PadEvent>& events, const std::string& summary);
 std::string summary_json(const StructuralSystem& system, const DropResult& result);
 void write_summary_json(const std::string& dir, const StructuralSystem& system, const DropResult& result);
 

@@ -15,6 +15,8 @@ packages=(
   libcli11-dev           # command-line parsing
   gnuplot-nox            # dropgrid plot / report draw with it
   fonts-dejavu-core      # the plots' font
+  pybind11-dev python3-dev  # the Python module
+  python3-pytest         # its tests
   libgtest-dev libgmock-dev
   libbenchmark-dev
   chromium python3-vtk9 python3-numpy  # tests: the report renders; the ParaView series reads back

@@ -1,0 +1,295 @@
+// The C++ side of the Python module (dropgrid._dropgrid): a thin layer over the library, no
+// second implementation of anything. A model is read by io/model_reader (a dict arrives as JSON
+// text, which is YAML), run by simulate() with the GIL released, and its results are the
+// writers' own: summary.json's text, history.csv's rows (handed to numpy without a copy),
+// events. The Pythonic API is python/dropgrid/__init__.py.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/drop/drop_problem.hpp"
+#include "core/drop/drop_simulation.hpp"
+#include "core/error.hpp"
+#include "core/structure/modal_analysis.hpp"
+#include "core/structure/structural_system.hpp"
+#include "io/input_error.hpp"
+#include "io/model_reader.hpp"
+#include "io/model_writer.hpp"
+#include "io/output_error.hpp"
+#include "io/results_writer.hpp"
+#include "io/yaml_document.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace dropgrid::python {
+namespace {
+
+// A plain scalar as YAML 1.2's core schema reads it (integers, floats, null), else text.
+py::object scalar_value(const YamlDocument& doc, YamlDocument::Index n) {
+  const std::string s(doc.text(n));
+  if (doc.quoted(n)) return py::str(s);
+  if (doc.is_null(n)) return py::none();
+  if (!s.empty()) {
+    char* end = nullptr;
+    const long long i = std::strtoll(s.c_str(), &end, 10);
+    if (*end == '\0' && s.find_first_of(".eE") == std::string::npos) return py::int_(i);
+    const double d = std::strtod(s.c_str(), &end);
+    if (*end == '\0') return py::float_(d);
+  }
+  return py::str(s);
+}
+
+py::object document_value(const YamlDocument& doc, YamlDocument::Index n) {
+  switch (doc.kind(n)) {
+    case YamlDocument::Kind::scalar:
+      return scalar_value(doc, n);
+    case YamlDocument::Kind::sequence: {
+      py::list l;
+      for (std::size_t i = 0; i < doc.size(n); ++i) l.append(document_value(doc, doc.item(n, i)));
+      return l;
+    }
+    case YamlDocument::Kind::map: {
+      py::dict d;
+      for (std::size_t i = 0; i < doc.size(n); ++i) d[document_value(doc, doc.key(n, i))] = document_value(doc, doc.value(n, i));
+      return d;
+    }
+  }
+  return py::none();
+}
+
+// A model as read, with where its keys are (for errors found while building or running it).
+struct NativeModel {
+  LoadedModel loaded;
+};
+
+// Builds the structure and drop problem; errors of the model become InputErrors at its lines.
+struct Built {
+  std::unique_ptr<StructuralSystem> system;
+  std::unique_ptr<DropProblem> problem;
+};
+
+Built build(const LoadedModel& loaded, const Model& model) {
+  Built b;
+  try {
+    b.system = std::make_unique<StructuralSystem>(model);
+    b.problem = std::make_unique<DropProblem>(*b.system);
+  } catch (const ModelError& e) {
+    throw loaded.sources.error(e);
+  } catch (const MechanismError& e) {
+    throw loaded.sources.error(e);
+  }
+  return b;
+}
+
+Integrator integrator_of(const std::string& name) {
+  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact})
+    if (name == integrator_name(i)) return i;
+  throw InputError("integrator '" + name + "' is not one of: bdf, adams, erk, rk4, exact");
+}
+
+// What a run hands to Python: the rows stay in this heap block, which numpy then owns.
+struct RunData {
+  std::vector<std::string> columns;
+  std::vector<double> rows;  // t and the columns, row after row
+  std::vector<PadEvent> events;
+  std::string summary;
+  bool interrupted = false;
+};
+
+// The drop, the GIL released; every 50 ms the GIL is taken to look for a signal (Ctrl-C) and,
+// with progress, to print where the run is.
+std::unique_ptr<RunData> run_model(const NativeModel& m, const std::optional<std::string>& integrator, bool progress) {
+  Model model = m.loaded.model;
+  if (!model.analysis.given) throw m.loaded.sources.error("analysis", "a run needs analysis with t_end and output_interval");
+  if (integrator) model.analysis.integrator = integrator_of(*integrator);
+  auto data = std::make_unique<RunData>();
+  {
+    py::gil_scoped_release release;
+    Built b = build(m.loaded, model);
+    data->columns = history_columns(model);
+    const std::size_t width = data->columns.size() + 1;
+    data->rows.reserve(width * (static_cast<std::size_t>(model.analysis.t_end / model.analysis.output_interval) + 2));
+    DropObserver obs;
+    obs.row = [&](double t, const std::vector<double>& row) {
+      data->rows.push_back(t);
+      data->rows.insert(data->rows.end(), row.begin(), row.end());
+    };
+    obs.event = [&](const PadEvent& e) { data->events.push_back(e); };
+    double t_now = 0;
+    obs.step = [&](double t, long) { t_now = t; };
+    auto last = std::chrono::steady_clock::now();
+    obs.stop = [&] {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::milliseconds(50)) return false;
+      last = now;
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        data->interrupted = true;
+        return true;
+      }
+      if (progress) py::print(py::str("\rdropgrid: t = {:.4g} s of {:.4g}").format(t_now, model.analysis.t_end), "end"_a = "",
+                              "file"_a = py::module_::import("sys").attr("stderr"), "flush"_a = true);
+      return false;
+    };
+    DropResult result;
+    try {
+      result = simulate(*b.problem, obs);
+    } catch (const ModelError& e) {
+      throw m.loaded.sources.error(e);
+    }
+    data->summary = summary_json(*b.system, result);
+  }
+  if (progress) py::print("", "file"_a = py::module_::import("sys").attr("stderr"));
+  if (data->interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
+  return data;
+}
+
+py::dict run_result(std::unique_ptr<RunData> data) {
+  const std::size_t width = data->columns.size() + 1;
+  const std::size_t n_rows = data->rows.size() / width;
+  auto* rows = new std::vector<double>(std::move(data->rows));
+  py::capsule owner(rows, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  py::array_t<double> table({n_rows, width}, {width * sizeof(double), sizeof(double)}, rows->data(), owner);
+  py::list events;
+  for (const PadEvent& e : data->events)
+    events.append(py::dict("t"_a = e.t, "node"_a = e.node_id, "from"_a = pad_state_name(e.from), "to"_a = pad_state_name(e.to)));
+  py::list columns;
+  for (const std::string& c : data->columns) columns.append(c);
+  return py::dict("columns"_a = columns, "table"_a = table, "events"_a = events, "summary"_a = data->summary);
+}
+
+// Writes a Result's folder: the same files as `dropgrid run`, through the same writers.
+void write_result(const std::string& dir, const std::vector<std::string>& columns, const py::array_t<double, py::array::c_style>& table,
+                  const std::vector<py::dict>& events, const std::string& summary) {
+  if (table.ndim() != 2 || static_cast<std::size_t>(table.shape(1)) != columns.size() + 1)
+    throw std::invalid_argument("the history table does not match its columns");
+  std::vector<PadEvent> ev;
+  auto state = [](const std::string& name) {
+    for (PadState s : {PadState::free, PadState::elastic, PadState::crushing, PadState::unloaded, PadState::bottomed, PadState::off})
+      if (name == pad_state_name(s)) return s;
+    throw std::invalid_argument("unknown pad state '" + name + "'");
+  };
+  for (const py::dict& e : events)
+    ev.push_back({e["t"].cast<double>(), e["node"].cast<int>(), state(e["from"].cast<std::string>()), state(e["to"].cast<std::string>())});
+  py::gil_scoped_release release;
+  write_run_folder(dir, columns, table.data(), static_cast<std::size_t>(table.shape(0)), ev, summary);
+}
+
+py::dict modes_of(const NativeModel& m, int count, const std::string& method) {
+  ModalOptions options;
+  options.count = count;
+  options.method = method == "dense" ? ModalMethod::dense : method == "lanczos" ? ModalMethod::lanczos : ModalMethod::automatic;
+  if (method != "auto" && method != "dense" && method != "lanczos") throw std::invalid_argument("method must be auto, dense or lanczos");
+  ModalResult r;
+  std::vector<std::pair<int, std::string>> dofs;
+  {
+    py::gil_scoped_release release;
+    std::unique_ptr<StructuralSystem> system;
+    try {
+      system = std::make_unique<StructuralSystem>(m.loaded.model);
+    } catch (const ModelError& e) {
+      throw m.loaded.sources.error(e);
+    } catch (const MechanismError& e) {
+      throw m.loaded.sources.error(e);
+    }
+    r = compute_modes(*system, options);
+    for (int i = 0; i < system->dofs().n_active(); ++i) {
+      const NodeDof d = system->dofs().dof(i);
+      dofs.emplace_back(m.loaded.model.nodes[static_cast<std::size_t>(d.node)].id, std::string(dof_name(d.dof)));
+    }
+  }
+  const auto n = static_cast<py::ssize_t>(r.omega2.size());
+  py::array_t<double> omega2(n), hz(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    omega2.mutable_at(i) = r.omega2(i);
+    hz.mutable_at(i) = r.frequency_hz(static_cast<int>(i));
+  }
+  py::array_t<double> shapes({static_cast<py::ssize_t>(r.shapes.rows()), static_cast<py::ssize_t>(r.shapes.cols())});
+  for (py::ssize_t i = 0; i < r.shapes.rows(); ++i)
+    for (py::ssize_t j = 0; j < r.shapes.cols(); ++j) shapes.mutable_at(i, j) = r.shapes(i, j);
+  return py::dict("omega2"_a = omega2, "frequencies_hz"_a = hz, "shapes"_a = shapes, "dofs"_a = dofs, "rigid_modes"_a = r.rigid_modes,
+                  "method"_a = r.method);
+}
+
+// The median wall time of `repeats` runs of the work run_model() does, measured in C++ (the
+// structure built, the drop simulated, the rows kept, the summary made): the baseline of the
+// binding's overhead (benchmarks/bench_python.py).
+double native_run_seconds(const NativeModel& m, int repeats) {
+  py::gil_scoped_release release;
+  std::vector<double> times;
+  for (int k = 0; k < repeats; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    Built b = build(m.loaded, m.loaded.model);
+    std::vector<double> rows;
+    DropObserver obs;
+    obs.row = [&](double t, const std::vector<double>& row) {
+      rows.push_back(t);
+      rows.insert(rows.end(), row.begin(), row.end());
+    };
+    std::vector<PadEvent> events;
+    obs.event = [&](const PadEvent& e) { events.push_back(e); };
+    const DropResult result = simulate(*b.problem, obs);
+    const std::string summary = summary_json(*b.system, result);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+}  // namespace dropgrid::python
+
+PYBIND11_MODULE(_dropgrid, m) {
+  using namespace dropgrid;
+  using namespace dropgrid::python;
+  m.doc() = "dropgrid's C++ library (internal: use the dropgrid package)";
+
+  static py::exception<InputError> model_error(m, "ModelError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object err = py::reinterpret_borrow<py::object>(model_error.ptr())(py::str(e.what()));
+      err.attr("file") = e.file().empty() ? py::object(py::none()) : py::object(py::str(e.file()));
+      err.attr("line") = e.line() > 0 ? py::object(py::int_(e.line())) : py::object(py::none());
+      err.attr("column") = e.column() > 0 ? py::object(py::int_(e.column())) : py::object(py::none());
+      err.attr("key") = e.key().empty() ? py::object(py::none()) : py::object(py::str(e.key()));
+      err.attr("problem") = py::str(e.message());
+      PyErr_SetObject(model_error.ptr(), err.ptr());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const SolverError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+
+  py::class_<NativeModel>(m, "NativeModel")
+      .def_property_readonly("name", [](const NativeModel& n) { return n.loaded.model.name; })
+      .def_property_readonly("units", [](const NativeModel& n) { return std::string(unit_system_name(n.loaded.model.units)); })
+      .def_property_readonly("gravity", [](const NativeModel& n) { return n.loaded.model.gravity; })
+      .def("yaml", [](const NativeModel& n) { return model_yaml(n.loaded.model); })
+      .def("write", [](const NativeModel& n, const std::string& path) { write_model_file(path, n.loaded.model); })
+      .def("run", [](const NativeModel& n, const std::optional<std::string>& integrator, bool progress) {
+        return run_result(run_model(n, integrator, progress));
+      })
+      .def("modes", &modes_of)
+      .def("native_run_seconds", &native_run_seconds);
+
+  m.def("read_file", [](const std::string& path) {
+    NativeModel n{read_model_file(path)};
+    py::object data = document_value(*n.loaded.sources.document(), n.loaded.sources.document()->root());
+    return py::make_tuple(std::move(n), data);
+  });
+  m.def("read_text", [](const std::string& text, const std::string& name) { return NativeModel{read_model_text(text, name)}; });
+  m.def("write_result", &write_result);
+}
