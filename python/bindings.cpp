@@ -253,6 +253,12 @@ PYBIND11_MODULE(_dropgrid, m) {
   using namespace dropgrid;
   using namespace dropgrid::python;
   m.doc() = "dropgrid's C++ library (internal: use the dropgrid package)";
+  // pybind11 looks numpy's C API up on first use, in a function-local static: first used by two
+  // runs finishing at once on two threads, one waited for that static holding the GIL and the
+  // other for the GIL inside it (a deadlock, seen with 9 drops in a thread pool). Done here,
+  // at import, under the import lock.
+  py::module_::import("numpy");
+  { const py::array_t<double> first_use(std::vector<py::ssize_t>{1}); }
 
   static py::exception<InputError> model_error(m, "ModelError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {

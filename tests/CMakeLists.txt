@@ -69,7 +69,9 @@ dropgrid_cli_test(rk4_unstable STATUS 2 LINES 1 ABSENT out/summary.json
 if(NOT DROPGRID_SANITIZE)
 add_test(NAME package.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package "-DPYTHON=$<$<BOOL:${DROPGRID_HAVE_PYTHON}>:${Python_EXECUTABLE}>"
+                 "-DPYTHON_DIR=$<$<BOOL:${DROPGRID_HAVE_PYTHON}>:${DROPGRID_PYTHON_INSTALL_DIR}>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package PROPERTIES LABELS package)
 endif()
 dropgrid_add_test(test_drop test_drop.cpp)

@@ -13,3 +13,10 @@ run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/package" -B "${WORK}/build" "-DCMAK
 run(${CMAKE_COMMAND} --build "${WORK}/build")
 run("${WORK}/build/c")
 message(STATUS "${last_output}")
+
+# The Python module, installed with the rest, imports with the system python3 and runs M37.
+if(PYTHON AND PYTHON_DIR)
+  run(${CMAKE_COMMAND} -E env "PYTHONPATH=${WORK}/prefix/${PYTHON_DIR}" PYTHONDONTWRITEBYTECODE=1 ${PYTHON}
+      "${SOURCE_DIR}/tests/package/check_python.py" "${SOURCE_DIR}/examples/m37/m37.yaml" "${WORK}/prefix/${PYTHON_DIR}")
+  message(STATUS "${last_output}")
+endif()

@@ -9,3 +9,11 @@ add_test(NAME python.pytest
                  DROPGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
                  ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python.pytest PROPERTIES LABELS python)
+
+# The example script runs (without matplotlib it prints its table only).
+add_test(NAME example.python_drop_height_study
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+                 ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/drop_height_study.py
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/peak_g.png)
+set_tests_properties(example.python_drop_height_study PROPERTIES LABELS "python;example"
+                     PASS_REGULAR_EXPRESSION "peak deceleration")
