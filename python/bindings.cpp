@@ -279,23 +279,25 @@ PYBIND11_MODULE(_dropgrid, m) {
     }
   });
 
-  py::class_<NativeModel>(m, "NativeModel")
+  py::class_<NativeModel>(m, "NativeModel", "A model read and checked by io/model_reader (internal)")
       .def_property_readonly("name", [](const NativeModel& n) { return n.loaded.model.name; })
       .def_property_readonly("units", [](const NativeModel& n) { return std::string(unit_system_name(n.loaded.model.units)); })
       .def_property_readonly("gravity", [](const NativeModel& n) { return n.loaded.model.gravity; })
-      .def("yaml", [](const NativeModel& n) { return model_yaml(n.loaded.model); })
-      .def("write", [](const NativeModel& n, const std::string& path) { write_model_file(path, n.loaded.model); })
+      .def("yaml", [](const NativeModel& n) { return model_yaml(n.loaded.model); }, "The model file's text (io/model_writer)")
+      .def("write", [](const NativeModel& n, const std::string& path) { write_model_file(path, n.loaded.model); },
+           "Writes the model file atomically")
       .def("run", [](const NativeModel& n, const std::optional<std::string>& integrator, bool progress) {
         return run_result(run_model(n, integrator, progress));
-      })
-      .def("modes", &modes_of)
-      .def("native_run_seconds", &native_run_seconds);
+      }, "Simulates the drop, the GIL released: columns, table (numpy), events, summary (summary.json's text)")
+      .def("modes", &modes_of, "Natural frequencies and shapes of the free structure")
+      .def("native_run_seconds", &native_run_seconds, "Median wall time of the run's work in C++ (the binding's baseline)");
 
   m.def("read_file", [](const std::string& path) {
     NativeModel n{read_model_file(path)};
     py::object data = document_value(*n.loaded.sources.document(), n.loaded.sources.document()->root());
     return py::make_tuple(std::move(n), data);
-  });
-  m.def("read_text", [](const std::string& text, const std::string& name) { return NativeModel{read_model_text(text, name)}; });
-  m.def("write_result", &write_result);
+  }, "A model file read and checked: (NativeModel, its data as Python objects)");
+  m.def("read_text", [](const std::string& text, const std::string& name) { return NativeModel{read_model_text(text, name)}; },
+        "Model text (YAML or JSON) read and checked; name stands for the file in errors");
+  m.def("write_result", &write_result, "A result folder from results in memory (io/results_writer)");
 }

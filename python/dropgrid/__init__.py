@@ -126,6 +126,7 @@ class Model:
 
     @property
     def name(self) -> str:
+        """The model's name (its ``name`` key; empty when it has none)."""
         return self._native.name
 
     @property
@@ -173,9 +174,11 @@ class Model:
         self._append("members", {"nodes": [int(a), int(b)], "section": section})
 
     def add_spring(self, a: int, b: int, k: float) -> None:
+        """A vertical spring of stiffness k between nodes a and b."""
         self._append("springs", {"nodes": [int(a), int(b)], "k": float(k)})
 
     def add_damper(self, a: int, b: int, c: float) -> None:
+        """A vertical dashpot of coefficient c between nodes a and b."""
         self._append("dampers", {"nodes": [int(a), int(b)], "c": float(c)})
 
     def add_mass(self, node: int, weight: Optional[float] = None, mass: Optional[float] = None,
@@ -226,10 +229,12 @@ class Result:
 
     @property
     def t(self):
+        """The history's times (s)."""
         return self.history["t"]
 
     @property
     def complete(self) -> bool:
+        """Whether the run reached t_end (summary.json's ``complete``)."""
         return bool(self.summary["complete"])
 
     def peak_g(self, node: int) -> float:
