@@ -98,7 +98,7 @@ struct GenerateArgs {
   std::string name;
   double t_end = 0;                // 0: 1.5 x the rigid-body stop time on the pads, in whole ms
   double output_interval = 1e-4;  // 10 kHz rows: the ringing of the examples is below 1 kHz
-  std::string integrator = "bdf";
+  std::string integrator = "auto";
   std::string law = "report";
   bool all_outputs = false;  // grid: every node's history (default: corners and centre)
 };

@@ -12,9 +12,8 @@ namespace dropgrid::app {
 namespace {
 
 Integrator integrator_of(const std::string& name) {
-  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact})
-    if (name == integrator_name(i)) return i;
-  throw InputError("--integrator: unknown integrator '" + name + "' (expected bdf, adams, erk, rk4 or exact)");
+  if (const auto i = integrator_named(name)) return *i;
+  throw InputError("--integrator: unknown integrator '" + name + "' (expected " + kIntegratorNames + ")");
 }
 
 CushionLaw law_of(const std::string& name) {

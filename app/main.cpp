@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     c->add_option("--t-end", gen.t_end, "simulated time in s (default: 1.5 x the stop time of the model as a rigid body on its pads' "
                                             "crush forces, in whole ms; 0.02 where they would not stop it)")->check(app::kPositive);
     c->add_option("--output-interval", gen.output_interval, "history interval in s (default 1e-4)")->check(app::kPositive);
-    c->add_option("--integrator", gen.integrator, "bdf (default), adams, erk, rk4 or exact");
+    c->add_option("--integrator", gen.integrator, "auto (default: chosen per model), bdf, adams, erk, rk4 or exact");
     c->add_option("--law", gen.law, "cushion law: report (default) or elastic_plastic");
   };
   CLI::App* grid_cmd = generate_cmd->add_subcommand(

@@ -32,12 +32,13 @@ void print_more(std::size_t total) {
 }
 
 // The model before the run: what is being solved, for how long, from what impact.
-void print_header(const Model& model, const StructuralSystem& system) {
+void print_header(const Model& model, const StructuralSystem& system, const IntegratorChoice& integrator) {
   const char* length = model.units == UnitSystem::ips ? "in" : "m";
   std::printf("%s: %d active DOFs (%d massed, %d condensed), integrator %s, %.4g ms from an impact at %.4g %s/s\n",
               model.name.empty() ? "model" : printable(model.name).c_str(), system.dofs().n_active(), system.n_massed(),
-              system.n_massless(), integrator_name(model.analysis.integrator), model.analysis.t_end * 1e3,
+              system.n_massless(), integrator_name(integrator.method), model.analysis.t_end * 1e3,
               std::abs(model.drop.velocity), length);
+  if (integrator.automatic) std::printf("  integrator auto chose %s: %s\n", integrator_name(integrator.method), integrator.reason.c_str());
   std::fflush(stdout);
 }
 
@@ -192,7 +193,7 @@ int run_drop(const RunArgs& args) {
   }
   std::optional<Progress> progress;
   if (!args.quiet) {
-    print_header(model, *system);
+    print_header(model, *system, problem->integrator_choice());
     progress.emplace(model.analysis.t_end, model.analysis.max_steps);
     observer.step = [&](double t, long steps) { progress->update(t, steps); };
   }

@@ -308,12 +308,7 @@ class Reader {
     a.output_interval = interval.positive();
     if (a.output_interval > a.t_end) interval.fail("output_interval is longer than t_end");
     if (auto i = f.get("integrator")) {
-      const std::string s = i->choice({"bdf", "adams", "erk", "rk4", "exact"});
-      a.integrator = s == "bdf"     ? Integrator::bdf
-                     : s == "adams" ? Integrator::adams
-                     : s == "erk"   ? Integrator::erk
-                     : s == "rk4"   ? Integrator::rk4
-                                    : Integrator::exact;
+      a.integrator = *integrator_named(i->choice({"auto", "bdf", "adams", "erk", "rk4", "exact"}));
     }
     if (auto r = f.get("rtol")) a.rtol = r->positive();
     if (auto r = f.get("atol")) a.atol = r->positive();

@@ -110,7 +110,8 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r, co
   json s;
   s["name"] = m.name;
   s["units"] = unit_system_name(m.units);
-  s["integrator"] = integrator_name(m.analysis.integrator);
+  s["integrator"] = integrator_name(r.integrator.method);
+  if (r.integrator.automatic) s["integrator_choice"] = {{"given", "auto"}, {"reason", r.integrator.reason}};
   s["gravity"] = m.gravity;
   s["model"] = {{"nodes", m.nodes.size()},         {"members", m.members.size()},
                 {"masses", m.masses.size()},       {"cushions", m.cushions.size()},
@@ -132,7 +133,7 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r, co
   s["stats"] = {{"steps", r.stats.steps}, {"rhs_evals", r.stats.rhs_evals}, {"events", r.events_count}, {"restarts", r.restarts},
                 {"newton_setups", r.stats.newton_setups},
                 {"iterative_solves", r.stats.iterative_solves}, {"cg_iterations", r.stats.linear_iterations}, {"wall_time_s", r.wall_time_s}};
-  if (m.analysis.integrator == Integrator::exact) s["stats"]["propagators"] = r.stats.propagators;
+  if (r.integrator.method == Integrator::exact) s["stats"]["propagators"] = r.stats.propagators;
   json nodes = json::object();
   for (const NodePeaks& n : r.nodes)
     nodes[std::to_string(n.node_id)] = {{"peak_accel_g", n.peak_accel_g}, {"min_accel_g", n.min_accel_g},

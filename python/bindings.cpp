@@ -94,9 +94,8 @@ Built build(const LoadedModel& loaded, const Model& model) {
 }
 
 Integrator integrator_of(const std::string& name) {
-  for (Integrator i : {Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact})
-    if (name == integrator_name(i)) return i;
-  throw InputError("integrator '" + name + "' is not one of: bdf, adams, erk, rk4, exact");
+  if (const auto i = integrator_named(name)) return *i;
+  throw InputError("integrator '" + name + "' is not one of: " + kIntegratorNames);
 }
 
 // What a run hands to Python: the rows stay in this heap block, which numpy then owns.

@@ -93,6 +93,9 @@ dropgrid_cli_test(folder_as_model STATUS 2 LINES 1 OUTPUT "cli: is a folder, not
 dropgrid_cli_test(rk4_unstable STATUS 2 LINES 1 ABSENT out/summary.json
   OUTPUT "rk4_unstable\\.yaml:[0-9]+:[0-9]+: analysis\\.h: rk4 with h = 0\\.001 s is unstable on this model: its highest natural frequency is 139[0-9] Hz"
   ARGS run ${cli_dir}/rk4_unstable.yaml --out out)
+dropgrid_cli_test(integrator_auto STATUS 0
+  OUTPUT "integrator exact, 20 ms[^\n]*\n  integrator auto chose exact: 2 massed DOFs, at most 200"
+  ARGS run ${cli_dir}/no_integrator.yaml --out out)
 
 # The installed CMake package works from another project (not for sanitized builds, whose static
 # libraries need the sanitizer runtime in the consumer too).
@@ -112,6 +115,7 @@ dropgrid_add_test(test_exact_integrator test_exact_integrator.cpp)
 dropgrid_add_test(test_properties test_properties.cpp)
 dropgrid_add_test(test_newton_solvers test_newton_solvers.cpp)
 dropgrid_add_test(test_run_limits test_run_limits.cpp)
+dropgrid_add_test(test_integrator_choice test_integrator_choice.cpp)
 dropgrid_add_test(test_threads test_threads.cpp)
 add_subdirectory(fuzz)
 if(DROPGRID_HAVE_PYTHON)
@@ -171,6 +175,10 @@ add_test(NAME results.report
 add_test(NAME results.metadata
          COMMAND ${CMAKE_COMMAND} -DDROPGRID=$<TARGET_FILE:dropgrid> -DMODEL=${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml
                  -DOUT=${results_dir}/metadata -P ${results_src}/check_metadata.cmake)
+add_test(NAME results.integrator_choice
+         COMMAND ${CMAKE_COMMAND} -DDROPGRID=$<TARGET_FILE:dropgrid> -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/cli/no_integrator.yaml
+                 -DOUT=${results_dir}/integrator_choice -P ${results_src}/check_integrator_choice.cmake)
+set_tests_properties(results.integrator_choice PROPERTIES LABELS results)
 add_test(NAME results.run_m37_members
          COMMAND dropgrid run ${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml --out ${results_dir}/m37_members -q
                  "--set=output.members=[[1, 7], [7, 3]]")

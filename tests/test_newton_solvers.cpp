@@ -234,6 +234,7 @@ DropResult run_grid(double ei_factor, double rtol, NewtonSolver solver) {
   m.analysis.t_end = 0.01;
   m.analysis.rtol = rtol;
   m.analysis.newton_solver = solver;
+  m.analysis.integrator = Integrator::bdf;  // the Newton systems are bdf's (auto would choose erk here)
   m.output_nodes = {0, 220};
   StructuralSystem s(m);
   DropProblem p(s);

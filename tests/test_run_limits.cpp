@@ -127,6 +127,7 @@ TEST(RunLimits, EnergyBalanceAboveTheThresholdsWarnsOrFails) {
   Model model = spring_chain(7, 2500.0, 0.05);
   model.analysis.t_end = 0.2;
   model.analysis.output_interval = 0.01;
+  model.analysis.integrator = Integrator::bdf;
   model.analysis.rtol = 1e-2;
   model.analysis.atol = 1e-2;
   StructuralSystem loose_system(model);
@@ -152,6 +153,7 @@ TEST(RunLimits, EnergyBalanceAboveTheThresholdsWarnsOrFails) {
 // A stop asked by the observer (SIGINT in the program) ends the run after that step, marked.
 TEST(RunLimits, AStopRequestEndsTheRunMarkedInterrupted) {
   Model model = spring_chain(7, 2500.0, 0.05);
+  model.analysis.integrator = Integrator::bdf;  // many steps (auto's exact needs 3 for this run)
   StructuralSystem s(model);
   DropProblem p(s);
   DropObserver obs;

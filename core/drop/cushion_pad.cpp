@@ -312,10 +312,15 @@ double CushionPad::root_function(PadRoot r, double delta, double v) const {
       // the second term it would put a pad that is unloading straight back onto the envelope,
       // pushing while its node rises. Only the sign of -v matters.
       // A line that goes on along the envelope (unloaded from beyond the stroke, where both have
-      // slope k) never rises above it: the margin of a few ulps keeps rounding from firing it.
+      // slope k) never rises above it: a margin of rounding keeps it from firing. The margin is
+      // settle()'s: the line's force over 1e-12 of the compression or the thickness. It also
+      // keeps a reload that turns where it left the envelope (an elastic rebound gives back its
+      // compression exactly) from going onto it for a crush below the rounding of delta and off
+      // again at once (seed 3059 under exact: 2e-14 in past the envelope, 0.8 ns on it).
       {
         const double env = envelope_(delta);
-        return std::min(ke_ * (delta - c_) - env - 1e-12 * std::abs(env), -v);
+        const double rounding = 1e-12 * std::max(std::abs(env), ke_ * std::max(std::abs(delta), envelope_.thickness));
+        return std::min(ke_ * (delta - c_) - env - rounding, -v);
       }
     case PadRoot::separation: return c_ - delta;  // F reaches 0
     case PadRoot::envelope_break: {

@@ -46,7 +46,7 @@ DropProblem::DropProblem(StructuralSystem& system)
                            " softens somewhere: the static problem would have no unique solution; give the node mass");
     massless_pads_.push_back(static_cast<int>(p));
   }
-  if (model.analysis.integrator == Integrator::exact && n1_ > ExactIntegrator::kMaxDofs)
+  if (model.analysis.integrator == Integrator::exact && n1_ > ExactIntegrator::kMaxDofs)  // auto never chooses it there
     throw ModelError("analysis.integrator", "exact solves models of up to " + std::to_string(ExactIntegrator::kMaxDofs) +
                                                 " massed DOFs and this one has " + std::to_string(n1_) + ": use bdf or erk");
   const bool massless_pads = !massless_pads_.empty();

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "core/drop/cushion_pad.hpp"
+#include "core/drop/integrator_choice.hpp"
 #include "core/ode/piecewise_linear_system.hpp"
 #include "core/structure/structural_system.hpp"
 
@@ -96,6 +97,8 @@ class DropProblem final : public PiecewiseLinearSystem {
   static constexpr double kIterativeTolerance = 1e-10;
   /// Conjugate-gradient iterations of newton_solve_iterative so far.
   long cg_iterations() const { return cg_iterations_; }
+  /// The integrator this drop runs with (integrator_choice.hpp), chosen once.
+  const IntegratorChoice& integrator_choice();
   /// The bound on the condition number of the Newton system at gamma (see above), for the
   /// current pad tangents.
   double newton_condition_bound(double gamma) const;
@@ -264,6 +267,7 @@ class DropProblem final : public PiecewiseLinearSystem {
   // Iterative Newton solves
   double gershgorin_k_ = 0, gershgorin_c_ = 0;  // max_i sum_j |X_ij| / sqrt(m_i m_j), X = K11, C_d
   long cg_iterations_ = 0;
+  std::optional<IntegratorChoice> integrator_choice_;
   Vector cg_kt_, cg_rhs_, cg_x_, cg_t2_, cg_kv_;
 };
 

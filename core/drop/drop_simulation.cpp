@@ -88,16 +88,24 @@ IntegratorOptions integrator_options(const Analysis& an) {
   return io;
 }
 
+// The model's analysis with its integrator as chosen (auto resolved).
+Analysis analysis_to_run(DropProblem& problem) {
+  Analysis an = problem.system().model().analysis;
+  an.integrator = problem.integrator_choice().method;
+  return an;
+}
+
 // One drop run, from impact to t_end: each part of the loop a named piece.
 class DropRun {
  public:
   DropRun(DropProblem& problem, const DropObserver& observer)
-      : problem_(problem), observer_(observer), an_(problem.system().model().analysis), track_(problem), clock_(an_),
+      : problem_(problem), observer_(observer), an_(analysis_to_run(problem)), track_(problem), clock_(an_),
         eps_t_(1e-12 * an_.t_end) {}
 
   DropResult run() {
     const auto wall_start = std::chrono::steady_clock::now();
     check_integration_settings(problem_);
+    result_.integrator = problem_.integrator_choice();
     start();
     std::unique_ptr<Stepper> stepper;
     try {
@@ -398,7 +406,7 @@ class DropRun {
 
   DropProblem& problem_;
   const DropObserver& observer_;
-  const Analysis& an_;
+  const Analysis an_;  // the model's, with the integrator the run uses
   RunTracker track_;
   RowClock clock_;
   const double eps_t_;

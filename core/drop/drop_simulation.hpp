@@ -41,6 +41,7 @@ struct DropResult {
   std::vector<std::string> warnings;  // a complete run's doubts (energy balance)
   double t_reached = 0;
   IntegratorStats stats;
+  IntegratorChoice integrator;  // the one the run used, and with auto why
   std::size_t events_count = 0;
   long restarts = 0;  // integrator restarts, one per root found (simultaneous changes count once)
   double wall_time_s = 0;

@@ -40,6 +40,8 @@ StepLimit rk4_step_limit(DropProblem& problem) {
   omega2 += pads;
   const double omega = std::sqrt(omega2);
   const double zeta = omega > 0 ? model.damping.alpha / (2 * omega) + model.damping.beta * omega / 2 : 0;
+  limit.omega = omega;
+  limit.zeta = zeta;
   limit.lambda = zeta > 1 ? omega * (zeta + std::sqrt(zeta * zeta - 1)) : omega;
   limit.h_max = limit.lambda > 0 ? kRk4StabilityLimit / limit.lambda : INFINITY;
   return limit;

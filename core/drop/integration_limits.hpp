@@ -18,6 +18,8 @@ inline constexpr double kRk4StabilityLimit = 2.78;
 
 struct StepLimit {
   double omega_structure = 0;  // rad/s, the free structure's highest
+  double omega = 0;            // rad/s, with the stiffest pad on a massed node
+  double zeta = 0;             // the Rayleigh damping ratio at omega
   double lambda = 0;           // 1/s, the estimate of the largest |λ| with pads and damping
   double h_max = 0;            // s, kRk4StabilityLimit / lambda
 };

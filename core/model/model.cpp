@@ -32,8 +32,15 @@ const char* integrator_name(Integrator integrator) {
     case Integrator::erk: return "erk";
     case Integrator::rk4: return "rk4";
     case Integrator::exact: return "exact";
+    case Integrator::automatic: return "auto";
   }
   return "?";
+}
+
+std::optional<Integrator> integrator_named(std::string_view name) {
+  for (Integrator i : {Integrator::automatic, Integrator::bdf, Integrator::adams, Integrator::erk, Integrator::rk4, Integrator::exact})
+    if (name == integrator_name(i)) return i;
+  return std::nullopt;
 }
 
 const char* cushion_law_name(CushionLaw law) {

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -14,7 +15,8 @@ namespace dropgrid {
 
 enum class UnitSystem { ips, si };
 enum class CushionLaw { report, elastic_plastic };
-enum class Integrator { bdf, adams, erk, rk4, exact };
+/// `automatic` ("auto", the default): chosen per model before the run (core/drop/integrator_choice.hpp).
+enum class Integrator { bdf, adams, erk, rk4, exact, automatic };
 /// How bdf/adams solve their Newton systems: `automatic` by conjugate gradients without a
 /// factorization where the step is small enough for it to pay, else by CHOLMOD; `direct` always
 /// by CHOLMOD.
@@ -101,7 +103,7 @@ struct Analysis {
   bool given = false;
   double t_end = 0;
   double output_interval = 0;
-  Integrator integrator = Integrator::bdf;
+  Integrator integrator = Integrator::automatic;
   double rtol = 1e-8;
   double atol = 1e-10;
   std::optional<double> h;
@@ -149,6 +151,10 @@ std::optional<double> pad_stroke(const Model& model, const Cushion& c);
 double standard_gravity(UnitSystem units);
 const char* unit_system_name(UnitSystem units);
 const char* integrator_name(Integrator integrator);
+/// The integrator of that name (integrator_name's inverse); nullopt for none.
+std::optional<Integrator> integrator_named(std::string_view name);
+/// Every integrator's name, for messages: "auto, bdf, adams, erk, rk4 or exact".
+inline constexpr const char* kIntegratorNames = "auto, bdf, adams, erk, rk4 or exact";
 const char* cushion_law_name(CushionLaw law);
 const char* newton_solver_name(NewtonSolver solver);
 

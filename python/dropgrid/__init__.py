@@ -256,8 +256,8 @@ class Result:
 
 
 def run(model: Model, out: Optional[str] = None, integrator: Optional[str] = None, progress: bool = False) -> Result:
-    """Simulates the drop of ``model`` (its analysis block; ``integrator`` overrides it: bdf,
-    adams, erk, rk4 or exact). With ``out`` the result folder is written too. The GIL is released
+    """Simulates the drop of ``model`` (its analysis block; ``integrator`` overrides it: auto,
+    bdf, adams, erk, rk4 or exact). With ``out`` the result folder is written too. The GIL is released
     while it runs; Ctrl-C raises KeyboardInterrupt. ``progress`` prints the time reached on stderr."""
     result = Result(model._native.run(integrator, progress))
     if out is not None:
