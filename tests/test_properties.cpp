@@ -411,13 +411,25 @@ TEST(Properties, Seed1184EquilibriumAtStart) { EXPECT_TRUE(check_seed(1184).empt
 TEST(Properties, Seed3059ReloadTurnsAtTheEnvelope) { EXPECT_TRUE(check_seed(3059).empty()); }
 //   2229 erk's peak g of a node in free fall 1.2e-2 g off exact's (the acceleration bound above).
 TEST(Properties, Seed2229PeakOfANodeInFreeFall) { EXPECT_TRUE(check_seed(2229).empty()); }
-// Open (issue 20), run with --gtest_also_run_disabled_tests:
-//   3771 a pad on a massless node that gave out more than it stored: two report pads on massless
-//        nodes start together at t = 0, each crush force lifting the other's node; on the
-//        quasi-static path of that jump each takes half of the work of the cross term, and when
-//        the one on node 5 stops (its node never crushes it), the other pad does all of it back:
-//        see docs/model-format-extensions.md.
-TEST(Properties, DISABLED_Seed3771ReportStartLiftsItsNode) { EXPECT_TRUE(check_seed(3771).empty()); }
+//   3771 a pad on a massless node gave out 4.1 more than it stored: two report pads on massless
+//        nodes came into contact together at t = 0, each crush force lifting the other's node,
+//        and on the quasi-static path of that jump each took half the work of the cross term;
+//        the one on node 5 stopped before its node crushed it, and the other pad did all of that
+//        work back. Judged one at a time (the resolver's rounds), the second's node is off the
+//        ground with its own pad free: it waits, and comes into contact 0.72 ms later.
+TEST(Properties, Seed3771ReportPadsComeIntoContactOneAtATime) {
+  EXPECT_TRUE(check_seed(3771).empty());
+  const Outcome exact = run_checked(testing::RandomModel(3771).build(), Integrator::exact);
+  int contacts_at_start = 0;
+  double node5_contact = -1;
+  for (const PadEvent& e : exact.events) {
+    if (e.from != PadState::free) continue;
+    if (e.t == 0 && (e.node_id == 4 || e.node_id == 5)) ++contacts_at_start;
+    if (e.node_id == 5 && node5_contact < 0) node5_contact = e.t;
+  }
+  EXPECT_EQ(contacts_at_start, 1);  // of the two massless report pads, one acts from t = 0
+  EXPECT_GT(node5_contact, 1e-4);   // the other's node comes down onto it later (0.72 ms)
+}
 
 }  // namespace
 }  // namespace dropgrid

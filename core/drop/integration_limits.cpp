@@ -25,11 +25,11 @@ double pad_stiffness(const Model& model, const Cushion& c) {
 
 }  // namespace
 
-StepLimit rk4_step_limit(DropProblem& problem) {
+StepLimit rk4_step_limit(DropProblem& problem, double tolerance) {
   StructuralSystem& system = problem.system();
   const Model& model = system.model();
   StepLimit limit;
-  double omega2 = highest_omega2(system);
+  double omega2 = highest_omega2(system, tolerance);
   limit.omega_structure = std::sqrt(omega2);
   const Vector& m = system.condensed_mass();
   double pads = 0;

@@ -24,8 +24,9 @@ struct StepLimit {
   double h_max = 0;            // s, kRk4StabilityLimit / lambda
 };
 
-/// The estimate of rk4's largest stable step on this drop.
-StepLimit rk4_step_limit(DropProblem& problem);
+/// The estimate of rk4's largest stable step on this drop, with the highest frequency to
+/// `tolerance` (highest_omega2; a rough one serves integrator auto's choice).
+StepLimit rk4_step_limit(DropProblem& problem, double tolerance = 1e-6);
 
 /// Throws ModelError("analysis.h") when integrator rk4's h is beyond rk4_step_limit.
 void check_integration_settings(DropProblem& problem);

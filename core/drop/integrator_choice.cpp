@@ -54,7 +54,7 @@ IntegratorChoice choose_integrator(DropProblem& problem) {
   StepLimit limit;
   double dashpots = 0;
   try {
-    limit = rk4_step_limit(problem);
+    limit = rk4_step_limit(problem, kChoiceTolerance);
     dashpots = dashpot_rate(system);
   } catch (const SolverError& e) {
     choice.method = Integrator::bdf;

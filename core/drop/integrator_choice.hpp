@@ -34,6 +34,9 @@ inline constexpr int kAutoExactDofs = 200;
 inline constexpr double kErkStability = 2.5;
 inline constexpr double kErkStepsPerSecond = 40000;
 inline constexpr double kDampedOutFolds = 10;
+/// The highest frequency to 1e-2 (a Ritz value from below): the rules above are factors of
+/// several apart, and Lanczos to 1e-6 costs the 160 x 64 grid 0.31 s.
+inline constexpr double kChoiceTolerance = 1e-2;
 
 /// The integrator the drop runs with: the model's, or for `auto` the one chosen as above.
 IntegratorChoice choose_integrator(DropProblem& problem);

@@ -185,6 +185,13 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
     solve_pieces(q, start, delta0);
     orient_pieces(q, v, delta0);
     bool law_changed = false;
+    // One report pad comes into contact a round. Its crush force steps onto the static problem
+    // and moves every massless node; each other one is judged again on the next round with its
+    // own pad still free and that force on (as a load that lifts a node makes its pad wait,
+    // case_152). Judged together, two pads whose forces lift each other's nodes would both act,
+    // though each node, with its own pad free, is off the ground (seed 3771). Which goes first
+    // is the model's order.
+    bool report_contact = false;
     for (std::size_t j = 0; j < massless_pads_.size(); ++j) {
       const auto p = static_cast<std::size_t>(massless_pads_[j]);
       CushionPad& pad = pads_[p];
@@ -203,7 +210,10 @@ void DropProblem::resolve_massless(double t, const double* q, const double* v, c
         // A node on its pad (or pushed into it by the jump) that moves into it: contact. At rest
         // the acceleration decides, as for a massed node.
         const bool into = vn < 0 || (vn == 0 && a2 && (*a2)(e2) < 0);
-        if (delta > contact_tol_ || (delta >= -contact_tol_ && into)) change = pad.contact(t, delta, vn);
+        if (!report_contact && (delta > contact_tol_ || (delta >= -contact_tol_ && into))) {
+          change = pad.contact(t, delta, vn);
+          report_contact = change.has_value();
+        }
       } else {
         const double moving = vn != 0 || !a2 ? vn : (*a2)(e2);
         change = pad.settle_after_jump(t, delta0[j], delta, moving, contact_tol_);

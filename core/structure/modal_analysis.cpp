@@ -148,7 +148,7 @@ class CondensedOperator {
 
 }  // namespace
 
-double highest_omega2(StructuralSystem& system) {
+double highest_omega2(StructuralSystem& system, double tolerance) {
   const Vector inv_sqrt_m = system.condensed_mass().cwiseSqrt().cwiseInverse();
   const auto n1 = static_cast<Eigen::Index>(inv_sqrt_m.size());
   if (n1 == 0) return 0;
@@ -162,7 +162,7 @@ double highest_omega2(StructuralSystem& system) {
   CondensedOperator op(system.condensed(), inv_sqrt_m);
   Spectra::SymEigsSolver<CondensedOperator> eigs(op, 1, std::min<Eigen::Index>(n1, 20));
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-6);
+  eigs.compute(Spectra::SortRule::LargestAlge, 1000, tolerance);
   if (eigs.info() != Spectra::CompInfo::Successful) throw SolverError("Lanczos did not converge for the highest frequency");
   return std::max(0.0, eigs.eigenvalues()(0));
 }

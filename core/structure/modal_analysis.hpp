@@ -49,7 +49,7 @@ ModalResult compute_modes(StructuralSystem& system, const ModalOptions& options 
 
 /// The largest ω² of K* φ = ω² M* φ: the free structure's highest natural frequency, squared
 /// (rad²/s²). Dense for small models; above that Lanczos (Spectra) on C applied without K*
-/// (K* x by the condensation), to a relative 1e-6: a Ritz value, from below.
-double highest_omega2(StructuralSystem& system);
+/// (K* x by the condensation), to `tolerance` relative: a Ritz value, from below.
+double highest_omega2(StructuralSystem& system, double tolerance = 1e-6);
 
 }  // namespace dropgrid
