@@ -146,7 +146,9 @@ std::uintmax_t history_bytes(const Model& model, std::size_t columns) {
 }  // namespace
 
 int run_drop(const RunArgs& args) {
+  const auto t_read = std::chrono::steady_clock::now();
   LoadedModel loaded = read_model_file(args.model, args.settings);
+  const auto t_set_up = std::chrono::steady_clock::now();
   const Model& model = loaded.model;
   if (!model.analysis.given) throw loaded.sources.error("analysis", "a run needs analysis with t_end and output_interval");
   if (!args.quiet)
@@ -165,6 +167,8 @@ int run_drop(const RunArgs& args) {
 
   RunMetadata meta = run_metadata(loaded);
   meta.settings = args.settings;
+  meta.seconds = {{"read", std::chrono::duration<double>(t_set_up - t_read).count()},
+                  {"set_up", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_set_up).count()}};
   RunOutput output(args.out);
   const std::string& dir = output.staging();
   const std::vector<std::string> columns = history_columns(model);

@@ -24,3 +24,13 @@ add_executable(bench_read bench_read.cpp benchmark_main.cpp)
 target_include_directories(bench_read PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_read PRIVATE dropgrid_io dropgrid_generators dropgrid_process benchmark::benchmark)
 dropgrid_target_defaults(bench_read)
+
+# The linear transient of issue 19 (../shared/cases/peers-transient), whole `dropgrid run`
+# processes on one thread against the closed form or a tight run.
+#   ./benchmarks/bench_peers --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+add_executable(bench_peers bench_peers.cpp benchmark_main.cpp)
+target_include_directories(bench_peers PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_peers PRIVATE DROPGRID_EXE="$<TARGET_FILE:dropgrid>")
+target_link_libraries(bench_peers PRIVATE dropgrid_io dropgrid_generators dropgrid_process benchmark::benchmark nlohmann_json::nlohmann_json)
+add_dependencies(bench_peers dropgrid)
+dropgrid_target_defaults(bench_peers)

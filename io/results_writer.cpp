@@ -173,6 +173,11 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r, co
   if (!meta.model_file.empty()) made["model_file"] = meta.model_file;
   if (!meta.model_sha256.empty()) made["model_sha256"] = meta.model_sha256;
   if (!meta.settings.empty()) made["settings"] = meta.settings;
+  if (!meta.seconds.empty()) {
+    json seconds = json::object();
+    for (const auto& [phase, s_] : meta.seconds) seconds[phase] = s_;
+    made["seconds"] = seconds;
+  }
   s["dropgrid"] = made;
   return s.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dropgrid {
@@ -17,6 +18,9 @@ struct RunMetadata {
   std::string model_file;    // as given; empty for a model built in memory
   std::string model_sha256;  // of the file's bytes; empty with no file
   std::vector<std::string> settings;  // "KEY=VALUE" of --set, in order
+  /// Wall time of the run's phases before the integration, in order ("read", "set_up"); the
+  /// integration's own is stats.wall_time_s.
+  std::vector<std::pair<std::string, double>> seconds;
 };
 
 /// The current time as RunMetadata::started writes it.

@@ -25,11 +25,17 @@ def cli_run(model_path, out):
     subprocess.run([BINARY, "run", model_path, "--out", str(out), "-q"], check=True)
 
 
-def without_wall_time(summary_text):
-    s = json.loads(summary_text)
+def without_times(s):
+    """The summary less what the clock gives: the run's wall time, its start and (the command
+    line's) phase times."""
     del s["stats"]["wall_time_s"]
     del s["dropgrid"]["started"]
+    s["dropgrid"].pop("seconds", None)
     return s
+
+
+def without_wall_time(summary_text):
+    return without_times(json.loads(summary_text))
 
 
 def test_m37_through_python_equals_the_command_line_to_the_last_digit(tmp_path):
@@ -39,9 +45,7 @@ def test_m37_through_python_equals_the_command_line_to_the_last_digit(tmp_path):
         assert (tmp_path / "py" / name).read_text() == (tmp_path / "cli" / name).read_text(), name
     cli_summary = without_wall_time((tmp_path / "cli" / "summary.json").read_text())
     assert without_wall_time((tmp_path / "py" / "summary.json").read_text()) == cli_summary
-    del result.summary["stats"]["wall_time_s"]
-    del result.summary["dropgrid"]["started"]
-    assert result.summary == cli_summary
+    assert without_times(result.summary) == cli_summary
     # The arrays are the history's numbers: history.csv has 10 significant digits.
     cli = np.genfromtxt(tmp_path / "cli" / "history.csv", delimiter=",", names=True)
     for column in ("t", "w_1", "a_2", "cushion_force_1"):
