@@ -17,7 +17,7 @@
 
 int main(int argc, char** argv) {
   using namespace dropgrid;
-  prepare_process(argc, argv);
+  prepare_process(argc, argv, true);
   CLI::App cli{"dropgrid: airdrop impact of lumped-mass grid structures on crushable cushions"};
   cli.set_version_flag("--version", std::string("dropgrid ") + dropgrid_version());
   cli.require_subcommand(1);

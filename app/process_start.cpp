@@ -1,5 +1,6 @@
 #include "app/process_start.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -42,7 +43,19 @@ std::vector<std::pair<std::string, std::string>> process_environment(const std::
   return set;
 }
 
-void prepare_process(int /*argc*/, char** argv) {
+bool small_input(int argc, char** argv) {
+  bool file = false;
+  for (int i = 1; i < argc; ++i) {
+    struct stat st {};
+    if (stat(argv[i], &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    if (st.st_size >= kSmallInputBytes) return false;
+    file = true;
+  }
+  return file;
+}
+
+void prepare_process(int argc, char** argv, bool unless_small_input) {
+  if (unless_small_input && small_input(argc, argv)) return;
   const auto changes = process_environment([](const char* name) { return std::getenv(name); }, kernel_offers_thp(), sanitized());
   if (changes.empty()) return;  // as wanted already (or re-executed)
   std::vector<std::pair<std::string, std::string>> before;

@@ -1,6 +1,6 @@
 // What dropgrid's process needs set before it starts: settings that libraries read only when the
 // process begins, so prepare_process() re-executes the program once with them in its
-// environment.
+// environment (the command line does not for small models: small_input()).
 //
 // Transparent huge pages. A first touch of fresh memory costs one page fault per 4 KiB page; on
 // virtual machines that is ~10 µs, so touching 1 GiB costs seconds. glibc backs its large
@@ -29,7 +29,14 @@ namespace dropgrid {
 std::vector<std::pair<std::string, std::string>> process_environment(const std::function<const char*(const char*)>& get,
                                                                      bool kernel_offers_thp, bool sanitized);
 
-/// Call first thing in main(); may replace the process image (execv) and not return.
-void prepare_process(int argc, char** argv);
+/// Whether the command line names files and each is smaller than kSmallInputBytes: a run of a
+/// model that small takes milliseconds, and a second start of the process (about 15 ms: the
+/// libraries loaded and initialised again) would be most of it.
+inline constexpr long kSmallInputBytes = 64 * 1024;
+bool small_input(int argc, char** argv);
+
+/// Call first thing in main(); may replace the process image (execv) and not return. With
+/// `unless_small_input`, a command line whose files are all small (small_input) starts as it is.
+void prepare_process(int argc, char** argv, bool unless_small_input = false);
 
 }  // namespace dropgrid

@@ -2,15 +2,18 @@
 // adds, and that it never overrides what the user chose.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "app/process_start.hpp"
 
 namespace {
 
 using dropgrid::process_environment;
+using dropgrid::small_input;
 using Env = std::map<std::string, std::string>;
 
 Env changes(const Env& env, bool thp = true, bool sanitized = false) {
@@ -47,6 +50,31 @@ TEST(ProcessStart, NothingToChangeOnceSet) {
   Env env;
   for (const auto& [name, value] : changes({})) env[name] = value;
   EXPECT_TRUE(changes(env).empty());
+}
+
+// A run of a small model starts once; a large one, or a command without a file (generate,
+// plot of a folder), is re-executed with the settings above.
+TEST(ProcessStart, OnlyCommandLinesOfSmallFilesStartOnce) {
+  const std::string dir = ::testing::TempDir();
+  const std::string small = dir + "/dropgrid_small.yaml", large = dir + "/dropgrid_large.yaml";
+  std::FILE* f = std::fopen(small.c_str(), "w");
+  std::fputs("units: ips\n", f);
+  std::fclose(f);
+  f = std::fopen(large.c_str(), "w");
+  const std::string line(1023, '#');
+  for (long k = 0; k < dropgrid::kSmallInputBytes / 1024; ++k) std::fprintf(f, "%s\n", line.c_str());
+  std::fclose(f);
+  auto check = [](std::vector<std::string> args) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    return small_input(static_cast<int>(argv.size()), argv.data());
+  };
+  EXPECT_TRUE(check({"dropgrid", "run", small, "--out", dir + "/out"}));
+  EXPECT_FALSE(check({"dropgrid", "run", large, "--out", dir + "/out"}));  // exactly 64 KiB
+  EXPECT_FALSE(check({"dropgrid", "generate", "grid", "--nx", "577"}));
+  EXPECT_FALSE(check({"dropgrid", "plot", dir}));
+  std::remove(small.c_str());
+  std::remove(large.c_str());
 }
 
 }  // namespace
