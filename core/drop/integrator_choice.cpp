@@ -68,7 +68,7 @@ IntegratorChoice choose_integrator(DropProblem& problem) {
     choice.method = Integrator::erk;
     choice.reason = text("its fastest modes (%.3g Hz, damping ratio %.2g) ring through the run: every integrator follows them, erk the cheapest per step",
                          hz, limit.zeta);
-  } else if (t_end * lambda / kErkStability <= kErkStepsPerSecond * t_end) {
+  } else if (lambda / kErkStability <= kErkStepsPerSecond) {  // erk's stable steps a second
     choice.method = Integrator::erk;
     choice.reason = text("its fastest rate (%.3g 1/s) is damped out but allows erk steps of %.3g s", lambda, kErkStability / lambda);
   } else {
