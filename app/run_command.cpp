@@ -15,6 +15,7 @@
 #include "core/signal/filtered_peaks.hpp"
 #include "io/input_error.hpp"
 #include "io/model_reader.hpp"
+#include "io/output_error.hpp"
 #include "io/printable.hpp"
 #include "io/results_writer.hpp"
 #include "io/run_metadata.hpp"
@@ -170,58 +171,69 @@ int run_drop(const RunArgs& args) {
   meta.seconds = {{"read", std::chrono::duration<double>(t_set_up - t_read).count()},
                   {"set_up", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_set_up).count()}};
   RunOutput output(args.out);
-  const std::string& dir = output.staging();
-  const std::vector<std::string> columns = history_columns(model);
-  output.check_space(history_bytes(model, columns.size() + energy_columns().size() + 1), "history.csv and energy.csv");
-  HistoryWriter history(dir, columns);
-  HistoryWriter energy(dir, energy_columns(), "energy.csv");
-  std::vector<PadEvent> events;
-  DropObserver observer;
-  std::optional<HistoryWriter> members;
-  if (!model.output_members.empty()) {
-    members.emplace(dir, member_columns(model), "members.csv");
-    observer.members = [&](double t, const std::vector<double>& row) { members->row(t, row); };
-  }
-  FilteredPeaks accelerations(columns, model.analysis.output_interval, args.filter == "none" ? 0 : parse_cfc(args.filter));
-  observer.row = [&](double t, const std::vector<double>& row) {
-    history.row(t, row);
-    accelerations.row(row);
+  // Everything the run writes goes into the staging folder: an error there names the file the
+  // user will look for (DIR/history.csv), not its staged copy.
+  const auto write_run = [&]() -> DropResult {
+    const std::string& dir = output.staging();
+    const std::vector<std::string> columns = history_columns(model);
+    output.check_space(history_bytes(model, columns.size() + energy_columns().size() + 1), "history.csv and energy.csv");
+    HistoryWriter history(dir, columns);
+    HistoryWriter energy(dir, energy_columns(), "energy.csv");
+    std::vector<PadEvent> events;
+    DropObserver observer;
+    std::optional<HistoryWriter> members;
+    if (!model.output_members.empty()) {
+      members.emplace(dir, member_columns(model), "members.csv");
+      observer.members = [&](double t, const std::vector<double>& row) { members->row(t, row); };
+    }
+    FilteredPeaks accelerations(columns, model.analysis.output_interval, args.filter == "none" ? 0 : parse_cfc(args.filter));
+    observer.row = [&](double t, const std::vector<double>& row) {
+      history.row(t, row);
+      accelerations.row(row);
+    };
+    observer.energy = [&](double t, const EnergySummary& e) { energy.row(t, energy_row(e)); };
+    observer.event = [&](const PadEvent& e) { events.push_back(e); };
+    std::optional<VtkSeriesWriter> vtk;
+    if (args.vtk) {
+      vtk.emplace(dir, *system);
+      observer.snapshot = [&](const Snapshot& s) { vtk->write(s); };
+      observer.snapshot_every = args.vtk_every;
+    }
+    std::optional<Progress> progress;
+    if (!args.quiet) {
+      print_header(model, *system, problem->integrator_choice());
+      progress.emplace(model.analysis.t_end, model.analysis.max_steps);
+      observer.step = [&](double t, long steps) { progress->update(t, steps); };
+    }
+    const StopOnSignals signals;
+    observer.stop = &StopOnSignals::requested;
+    DropResult result;
+    try {
+      result = simulate(*problem, observer);
+    } catch (const ModelError& e) {  // settings that cannot give a solution on this model
+      throw loaded.sources.error(e);
+    }
+    progress.reset();
+    accelerations.finish(result, model.gravity);
+    history.finish();
+    energy.finish();
+    if (members) members->finish();
+    write_events_csv(dir, events);
+    write_deformed_csv(dir, model, result.largest_moment_shape);
+    if (vtk) vtk->finish();
+    write_summary_json(dir, *system, result, meta);
+    output.commit();
+    if (!args.quiet) {
+      print_summary(model, result, args.out);
+      if (vtk) std::printf("wrote %s/vtk/drop.pvd: %zu frames, %.3g MiB\n", args.out.c_str(), vtk->frames(), vtk->bytes_written() / 1048576.0);
+    }
+    return result;
   };
-  observer.energy = [&](double t, const EnergySummary& e) { energy.row(t, energy_row(e)); };
-  observer.event = [&](const PadEvent& e) { events.push_back(e); };
-  std::optional<VtkSeriesWriter> vtk;
-  if (args.vtk) {
-    vtk.emplace(dir, *system);
-    observer.snapshot = [&](const Snapshot& s) { vtk->write(s); };
-    observer.snapshot_every = args.vtk_every;
-  }
-  std::optional<Progress> progress;
-  if (!args.quiet) {
-    print_header(model, *system, problem->integrator_choice());
-    progress.emplace(model.analysis.t_end, model.analysis.max_steps);
-    observer.step = [&](double t, long steps) { progress->update(t, steps); };
-  }
-  const StopOnSignals signals;
-  observer.stop = &StopOnSignals::requested;
   DropResult result;
   try {
-    result = simulate(*problem, observer);
-  } catch (const ModelError& e) {  // settings that cannot give a solution on this model
-    throw loaded.sources.error(e);
-  }
-  progress.reset();
-  accelerations.finish(result, model.gravity);
-  history.finish();
-  energy.finish();
-  if (members) members->finish();
-  write_events_csv(dir, events);
-  write_deformed_csv(dir, model, result.largest_moment_shape);
-  if (vtk) vtk->finish();
-  write_summary_json(dir, *system, result, meta);
-  output.commit();
-  if (!args.quiet) {
-    print_summary(model, result, args.out);
-    if (vtk) std::printf("wrote %s/vtk/drop.pvd: %zu frames, %.3g MiB\n", args.out.c_str(), vtk->frames(), vtk->bytes_written() / 1048576.0);
+    result = write_run();
+  } catch (const OutputError& e) {
+    throw OutputError(output.shown(e.what()));
   }
   for (const std::string& w : result.warnings) std::fprintf(stderr, "dropgrid: warning: %s\n", w.c_str());
   if (result.interrupted) {

@@ -63,6 +63,12 @@ void RunOutput::check_space(std::uintmax_t bytes, const std::string& what) const
   throw OutputError(printable(dir_) + message);
 }
 
+std::string RunOutput::shown(std::string message) const {
+  for (std::size_t at = message.find(staging_); at != std::string::npos; at = message.find(staging_, at + dir_.size()))
+    message.replace(at, staging_.size(), dir_);
+  return message;
+}
+
 void RunOutput::commit() {
   std::error_code ec;
   for (const char* name : kResults) {

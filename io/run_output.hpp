@@ -33,6 +33,10 @@ class RunOutput {
   /// Throws OutputError when `bytes` are more than the free space of the folder's disk.
   void check_space(std::uintmax_t bytes, const std::string& what) const;
 
+  /// `message` with the staging folder's path replaced by dir()'s: the names of the files as
+  /// the run's results will have them.
+  std::string shown(std::string message) const;
+
   /// Moves the staged results into dir(), summary.json last.
   void commit();
 

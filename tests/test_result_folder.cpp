@@ -258,6 +258,9 @@ TEST_F(FullDisk, AFullDiskDuringTheRunStopsItAtOnceWithNoHalfResult) {
   const std::string log = slurp(dir_ / "run.log");
   EXPECT_EQ(rc, 1) << log;
   EXPECT_NE(log.find("cannot write"), std::string::npos) << log;
+  // It names the file as the results would have it, in the folder asked for, not its staged copy.
+  EXPECT_NE(log.find(out.string() + "/"), std::string::npos) << log;
+  EXPECT_EQ(log.find(".dropgrid-run-"), std::string::npos) << log;
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
   EXPECT_TRUE(fs::is_empty(out)) << "results or a staging folder were left";
   std::printf("the full disk stopped the run after %.2f s\n", seconds);
