@@ -17,6 +17,7 @@
 #include "core/structure/dense_condensation.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
+#include "tests/random_vector.hpp"
 
 namespace dropgrid {
 namespace {
@@ -112,15 +113,6 @@ cushions:
   return text;
 }
 
-// Random right-hand side over the whole state (fixed seed).
-Vector random_rhs(int n, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Vector b(n);
-  for (int i = 0; i < n; ++i) b(i) = u(gen);
-  return b;
-}
-
 struct NewtonCase {
   double alpha, beta;
   bool massless_pad;
@@ -149,7 +141,7 @@ TEST_P(NewtonSystems, IterativeAndDirectSolveTheSameSystem) {
   Vector ydot(n);
   p.rhs(0, y.data(), ydot.data());  // sets the pad tangents
   const double gamma = 2e-5;
-  const Vector b = random_rhs(n, 11);
+  const Vector b = testing::random_vector(n, 11);
   Vector x_it(n), x_dir(n);
   ASSERT_TRUE(p.newton_solve_iterative(gamma, b.data(), x_it.data()));
   EXPECT_GT(p.cg_iterations(), 0);
@@ -207,7 +199,7 @@ TEST(NewtonSystems, IterativeSolveDeclinesLargeSteps) {
   Vector y = p.start(events), ydot(p.size());
   p.rhs(0, y.data(), ydot.data());
   EXPECT_GT(p.newton_condition_bound(1e-2), 1e3);
-  const Vector b = random_rhs(p.size(), 3);
+  const Vector b = testing::random_vector(p.size(), 3);
   Vector x = Vector::Constant(p.size(), 42.0);
   EXPECT_FALSE(p.newton_solve_iterative(1e-2, b.data(), x.data()));
   EXPECT_EQ(p.cg_iterations(), 0);

@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <random>
 
 #include "core/drop/drop_problem.hpp"
 #include "core/drop/drop_simulation.hpp"
 #include "core/generators/grid_generator.hpp"
 #include "core/structure/structural_system.hpp"
+#include "tests/random_vector.hpp"
 
 namespace dropgrid {
 namespace {
@@ -32,14 +32,6 @@ Model grid60() {
   return m;
 }
 
-Vector random_vector(int n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Vector v(n);
-  for (int i = 0; i < n; ++i) v(i) = u(g);
-  return v;
-}
-
 bool bitwise_equal(const Vector& a, const Vector& b) {
   return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
 }
@@ -52,13 +44,13 @@ TEST(Threads, KernelsGiveTheSameBitsOnOneAndTwoThreads) {
     DropProblem p(s);
     std::vector<PadEvent> events;
     Vector y = p.start(events);
-    y.head(2 * s.n_massed()) += 1e-3 * random_vector(2 * s.n_massed(), 1);
+    y.head(2 * s.n_massed()) += 1e-3 * testing::random_vector(2 * s.n_massed(), 1);
     std::vector<Vector> out;
-    out.push_back(s.condensed().apply(random_vector(s.n_massed(), 2)));
+    out.push_back(s.condensed().apply(testing::random_vector(s.n_massed(), 2)));
     Vector ydot(y.size());
     p.rhs(0.0, y.data(), ydot.data());
     out.push_back(ydot);
-    const Vector b = random_vector(p.size(), 3);
+    const Vector b = testing::random_vector(p.size(), 3);
     Vector x(p.size());
     EXPECT_TRUE(p.newton_setup(1e-5));
     p.newton_solve(b.data(), x.data());
