@@ -23,17 +23,7 @@ done
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${DROPGRID_FUZZ_BUILD:-$root/build-fuzz}
 
-missing=()
-for p in clang libclang-rt-14-dev libomp-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo_cmd=""
-  if [ "$(id -u)" -ne 0 ]; then sudo_cmd="sudo"; fi
-  echo "fuzz: installing ${missing[*]}"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash "$root/scripts/install_missing.sh" fuzz clang libclang-rt-14-dev libomp-dev
 
 flags="-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPGRID_FUZZ=ON \
