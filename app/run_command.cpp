@@ -160,6 +160,7 @@ int run_drop(const RunArgs& args) {
   try {
     system.emplace(model, SystemOptions{parse_ordering(args.ordering)});
     problem.emplace(*system);
+    problem->integrator_choice();  // part of the set-up (auto may estimate the fastest rate)
   } catch (const ModelError& e) {
     throw loaded.sources.error(e);
   } catch (const MechanismError& e) {
