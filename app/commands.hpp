@@ -2,6 +2,7 @@
 // and reported by main() as one line.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,23 @@ struct RunArgs {
 };
 
 int run_drop(const RunArgs& args);
+
+struct DesignArgs {
+  std::string model;
+  std::string out;
+  double g = 0;                         // the deceleration the main masses may not exceed
+  std::string material;                 // a cushion material of the model; empty: its only one
+  std::string stacks;                   // auto, given or a file of node ids; empty: given where the model has pads, else auto
+  std::optional<double> height;         // the drop height (replaces the model's drop)
+  std::optional<double> max_thickness;  // the height there is for a stack
+  double band = 0.05;
+  std::string rule = "tributary";       // tributary or stiffness
+  bool quiet = false;
+  std::vector<std::string> settings;    // --set KEY=VALUE
+};
+
+/// 0 when the design meets its target, 3 when it does not (its files written all the same).
+int run_design(const DesignArgs& args);
 
 struct SweepArgs {
   std::string file;  // the sweep file

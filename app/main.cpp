@@ -53,6 +53,26 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--vtk-every", run.vtk_every, "put every N-th history row into the ParaView series (default 1)")
       ->check(app::kPositive);
 
+  app::DesignArgs design;
+  CLI::App* design_cmd = cli.add_subcommand("design", "size honeycomb stacks for a deceleration and prove them by simulation: "
+                                                      "model.yaml, design.csv and report.html in --out");
+  design_cmd->add_option("model", design.model, "model file (YAML or JSON) with masses and members; pads optional")->required();
+  design_cmd->add_option("--g", design.g, "the peak deceleration the main masses may not exceed, in g")->required()->check(app::kPositive);
+  design_cmd->add_option("--out", design.out, "folder for the design's files")->required();
+  design_cmd->add_option("--material", design.material, "the honeycomb: a cushion material of the model (default: its only one)");
+  design_cmd->add_option("--stacks", design.stacks, "where the stacks go: auto (under every node with at least 10 % of the heaviest "
+                                                    "node's weight), given (the model's pads) or a file of node ids (default: given "
+                                                    "where the model has pads, else auto)");
+  design_cmd->add_option("--height", design.height, "drop height (replaces the model's drop)")->check(app::kNonNegative);
+  design_cmd->add_option("--max-thickness", design.max_thickness, "the height there is for a stack (default: no limit)")->check(app::kPositive);
+  design_cmd->add_option("--band", design.band, "accepted: the largest peak between (1 - band) G and G (default 0.05)")
+      ->check(CLI::Range(0.001, 0.5));
+  design_cmd->add_option("--rule", design.rule, "how the weight goes to the stacks: tributary (the report's free bodies, default) "
+                                                "or stiffness (least bending)")
+      ->check(CLI::IsMember({"tributary", "stiffness"}));
+  design_cmd->add_option("--set", design.settings, kSetHelp)->allow_extra_args(false);
+  design_cmd->add_flag("-q,--quiet", design.quiet, "print nothing but errors");
+
   app::PlotArgs plot;
   CLI::App* plot_cmd = cli.add_subcommand("plot", "plot histories of one run, or overlay several runs (gnuplot; PNG or SVG)");
   plot_cmd->add_option("runs", plot.runs, "run folders (the --out of dropgrid run); several are overlaid")->required();
@@ -241,6 +261,7 @@ int main(int argc, char** argv) {
   try {
     if (*modes_cmd) return app::run_modes(modes);
     if (*run_cmd) return app::run_drop(run);
+    if (*design_cmd) return app::run_design(design);
     if (*sweep_cmd) return app::run_sweep(sweep);
     if (*plot_cmd) return app::run_plot(plot);
     if (*report_cmd) return app::run_report(report);

@@ -1,6 +1,7 @@
 # Core library, in rooms (docs/architecture.md): linalg/ (sparse kernels, CHOLMOD, supernodal and
 # block solves, CG, threads) <- model/ (model data, validation, DOFs, assembly) <- structure/
-# (the condensed structure, modes) <- drop/ (pads, impact equations, the run), with ode/ (the ODE
+# (the condensed structure, modes) <- drop/ (pads, impact equations, the run) <- design/ (cushion
+# sizing proved by runs), with ode/ (the ODE
 # contract and the one SUNDIALS adapter) beside them. Never includes io/. SUNDIALS is linked
 # PRIVATE: no installed header names a SUNDIALS type (core/ode/sundials/ is internal).
 add_library(dropgrid_core
@@ -14,6 +15,7 @@ add_library(dropgrid_core
   ode/exact_integrator.cpp
   signal/cfc_filter.cpp signal/filtered_peaks.cpp
   sweep/sweep_plan.cpp
+  design/pad_distribution.cpp design/cushion_design.cpp
   drop/cushion_pad.cpp drop/drop_problem.cpp drop/massless_resolver.cpp drop/run_tracker.cpp drop/event_window.cpp drop/integration_limits.cpp drop/integrator_choice.cpp drop/drop_simulation.cpp)
 add_library(dropgrid::core ALIAS dropgrid_core)
 target_include_directories(dropgrid_core PUBLIC

@@ -278,11 +278,12 @@ class Reader {
 
   void read_cushion_materials(const YamlField& f) {
     for (auto& [name, value] : f.entries()) {
-      value.check_keys({"stress", "modulus", "densification_strain", "curve"});
+      value.check_keys({"stress", "modulus", "densification_strain", "curve", "layer"});
       CushionMaterial c;
       c.name = name.text();
       c.stress = value.optional_positive("stress");
       c.modulus = value.optional_positive("modulus");
+      c.layer = value.optional_positive("layer");
       if (auto d = value.get("densification_strain")) {
         const double e = d->positive();
         if (e > 1) d->fail("a strain of at most 1 is expected, got " + d->text());

@@ -127,6 +127,7 @@ std::string model_yaml(const Model& m, const std::string& comment) {
       if (c.stress) y << sep << "stress: " << num(*c.stress), sep = ", ";
       if (c.modulus) y << sep << "modulus: " << num(*c.modulus), sep = ", ";
       if (c.densification_strain) y << sep << "densification_strain: " << num(*c.densification_strain), sep = ", ";
+      if (c.layer) y << sep << "layer: " << num(*c.layer), sep = ", ";
       if (!c.curve.empty()) {
         y << sep << "curve: [";
         for (std::size_t i = 0; i < c.curve.size(); ++i)

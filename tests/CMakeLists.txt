@@ -14,6 +14,7 @@ endfunction()
 dropgrid_add_test(test_elements test_elements.cpp)
 dropgrid_add_test(test_frames test_frames.cpp)
 dropgrid_add_test(test_attitude test_attitude.cpp)
+dropgrid_add_test(test_design test_design.cpp)
 dropgrid_add_test(test_sweep_plan test_sweep_plan.cpp)
 dropgrid_add_test(test_assembly test_assembly.cpp)
 dropgrid_add_test(test_condensation test_condensation.cpp)
@@ -65,12 +66,12 @@ dropgrid_cli_test(mechanism STATUS 2 LINES 1 ABSENT modes.json
   ARGS modes ${cli_dir}/mechanism.yaml)
 # Command-line mistakes: one "dropgrid: error:" line that says what is allowed, exit status 2.
 dropgrid_cli_test(no_subcommand STATUS 2 LINES 1
-  OUTPUT "^dropgrid: error: no command given; the commands are: modes, run, plot, report, generate, help" ARGS)
+  OUTPUT "^dropgrid: error: no command given. the commands are: modes, run, design, plot, report, show, sweep, generate, help" ARGS)
 dropgrid_cli_test(unknown_subcommand STATUS 2 LINES 1
-  OUTPUT "^dropgrid: error: unknown command 'rnu' \\(did you mean 'run'\\?\\); the commands are: modes, run,"
+  OUTPUT "^dropgrid: error: unknown command 'rnu' \\(did you mean 'run'\\?\\). the commands are: modes, run,"
   ARGS rnu model.yaml)
 dropgrid_cli_test(unknown_generator STATUS 2 LINES 1
-  OUTPUT "unknown command 'gird' of dropgrid generate \\(did you mean 'grid'\\?\\); the commands are: grid, ladder, platform"
+  OUTPUT "unknown command 'gird' of dropgrid generate \\(did you mean 'grid'\\?\\). the commands are: grid, ladder, platform"
   ARGS generate gird -o x.yaml)
 dropgrid_cli_test(option_not_positive STATUS 2 LINES 1
   OUTPUT "^dropgrid: error: modes: --count: must be above 0, not 0 \\(see dropgrid help modes\\)\n$"
@@ -201,6 +202,10 @@ add_test(NAME sweep.m37
          COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/check_sweep.py $<TARGET_FILE:dropgrid>
                  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/m37_sweep.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep ${sweep_mpirun})
 set_tests_properties(sweep.m37 PROPERTIES LABELS results)
+add_test(NAME design.cli
+         COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/design/check_design.py $<TARGET_FILE:dropgrid> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/design)
+set_tests_properties(design.cli PROPERTIES LABELS results)
 add_test(NAME results.run_m37_rotations
          COMMAND dropgrid run ${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml --out ${results_dir}/m37_rotations -q
                  --set output.rotations=true)

@@ -93,6 +93,7 @@ struct CushionMaterial {
   std::optional<double> modulus;               // initial elastic modulus
   std::optional<double> densification_strain;  // strain at which the pad bottoms out
   std::vector<std::pair<double, double>> curve;  // (strain, stress), strains increasing from 0
+  std::optional<double> layer{};                 // thickness of one layer: stacks are whole layers (dropgrid design)
 };
 
 struct Cushion {
