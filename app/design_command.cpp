@@ -105,9 +105,9 @@ int run_design(const DesignArgs& args) {
     design = design_cushions(model, target, [&](const DesignRun& r) {
       ++run_number;
       if (args.quiet) return;
-      std::printf("  run %d: areas x %.5g, mean %.4g g, peak %.4g g (node %d), %d bottomed%s, %.3g s\n", run_number, r.scale, r.mean_g, r.peak_g,
-                  model.nodes[static_cast<std::size_t>(r.peak_node)].id, r.bottomed,
-                  r.min_margin ? (", smallest margin " + short_number(*r.min_margin)).c_str() : "", r.wall_time_s);
+      std::printf("  run %d: areas x %.5g, mean %.4g g, peak %.4g g (node %d), %d bottomed%s, %ld steps, %.3g s\n", run_number, r.scale, r.mean_g,
+                  r.peak_g, model.nodes[static_cast<std::size_t>(r.peak_node)].id, r.bottomed,
+                  r.min_margin ? (", smallest margin " + short_number(*r.min_margin)).c_str() : "", r.steps, r.wall_time_s);
       std::fflush(stdout);
     });
   } catch (const ModelError& e) {

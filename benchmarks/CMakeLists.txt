@@ -19,6 +19,14 @@ target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_scaling PRIVATE dropgrid_generators dropgrid_process OpenMP::OpenMP_CXX)
 dropgrid_target_defaults(bench_scaling)
 
+# The design loop of `dropgrid design` (issue 15) on the truck and M37 examples.
+#   ./benchmarks/bench_design --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+add_executable(bench_design bench_design.cpp benchmark_main.cpp)
+target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_design PRIVATE DROPGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_design PRIVATE dropgrid_io dropgrid_generators dropgrid_process benchmark::benchmark OpenMP::OpenMP_CXX)
+dropgrid_target_defaults(bench_design)
+
 # Reading model files up to the 10⁶-DOF grid (issue 11): time and the peak memory of a read.
 add_executable(bench_read bench_read.cpp benchmark_main.cpp)
 target_include_directories(bench_read PRIVATE ${PROJECT_SOURCE_DIR})

@@ -54,7 +54,10 @@ std::string design_report_html(const CushionDesign& d, const DesignTarget& t, co
                   {"weight", num(d.distribution.weight) + " " + u.force + ", centre of mass at (" + num(d.distribution.cg_x) + ", " +
                                  num(d.distribution.cg_y) + ")"},
                   {"distribution", std::string(distribution_rule_name(d.distribution.rule)) +
-                                       (d.distribution.exact ? " (a pad under every loaded node: each carries its own node's weight)" : "")},
+                                       (d.distribution.exact ? " (a stack under every loaded node: each carries its own node's weight)"
+                                        : d.distribution.rule == DistributionRule::tributary
+                                            ? " (each node's weight to its nearest stacks along the members, balanced about the centre of mass)"
+                                            : " (the balanced forces that bend the structure least: its reactions on rigid supports)")},
                   {"stacks", std::to_string(d.pads.size()) + ", crush force " + num(total) + " " + u.force + " in all: a mean deceleration of " +
                                  num(last.mean_g) + " g"},
                   {"verification", std::to_string(d.runs.size()) + " run(s); the last: peak " + num(last.peak_g) + " g at node " +
@@ -74,25 +77,26 @@ std::string design_report_html(const CushionDesign& d, const DesignTarget& t, co
     const DesignedPad& p = d.pads[j];
     rows.push_back({std::to_string(j + 1), id(m, p.node), num(p.tributary_weight), num(p.force), num(p.area), num(p.thickness),
                     p.layers > 0 ? std::to_string(p.layers) : "-", num(p.stroke), num(p.stroke_used),
-                    p.stroke > 0 ? num(100 * p.stroke_used / p.stroke, 3) + " %" : "-", p.bottomed ? "yes" : "no"});
+                    p.stroke > 0 ? num(100 * p.stroke_used / p.stroke, 3) + "&nbsp;%" : "-", p.bottomed ? "yes" : "no"});
   }
   h << "<h2>The stacks</h2>\n"
     << table({"pad", "node", std::string("weight carried (") + u.force + ")", std::string("force (") + u.force + ")",
               std::string("area (") + u.area + ")", std::string("thickness (") + u.length + ")", "layers",
-              std::string("stroke (") + u.length + ")", std::string("used (") + u.length + ")", "used", "bottomed"},
+              std::string("stroke (") + u.length + ")", std::string("used (") + u.length + ")", "of stroke", "bottomed"},
              rows, "Force = crush stress x area. Stroke = thickness x densification strain; used: the largest crush in the last run.");
 
   rows.clear();
   for (std::size_t k = 0; k < d.runs.size(); ++k) {
     const DesignRun& r = d.runs[k];
     rows.push_back({std::to_string(k + 1), num(r.scale, 5), num(r.mean_g), num(r.peak_g), id(m, r.peak_node), std::to_string(r.bottomed),
-                    r.min_margin ? num(*r.min_margin, 3) : "-", num(r.wall_time_s, 3)});
+                    r.min_margin ? num(*r.min_margin, 3) : "-", std::to_string(r.steps), num(r.wall_time_s, 3)});
   }
   h << "<h2>How it was proved</h2>\n"
-    << table({"run", "area scale", "mean g", "peak g", "at node", "bottomed", "min margin", "time (s)"}, rows,
+    << table({"run", "area scale", "mean g", "peak g", "at node", "bottomed", "min margin", "steps", "time (s)"}, rows,
              "Each run is the drop with the stacks of that step. The areas are scaled by one factor (the forces stay balanced about "
-             "the centre of mass) until the largest peak lies in the band; stacks that bottom or use more than 95 % of their stroke "
-             "are thickened.");
+             "the centre of mass) until the largest peak lies in the band. Before each run every stack is sized to use 90 % of its "
+             "stroke at the crush the rigid body needs at that mean deceleration, times what the stack crushed beyond that in the "
+             "run before; up to 95 % is accepted.");
 
   rows.clear();
   for (std::size_t i = 0; i < d.verification.nodes.size(); ++i) {

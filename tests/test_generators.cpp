@@ -94,7 +94,8 @@ void expect_same_model(const Model& a, const Model& b) {
   for (std::size_t i = 0; i < a.cushion_materials.size(); ++i) {
     const CushionMaterial &x = a.cushion_materials[i], &y = b.cushion_materials[i];
     EXPECT_EQ(x.name, y.name);
-    EXPECT_TRUE(near_opt(x.stress, y.stress) && near_opt(x.modulus, y.modulus) && near_opt(x.densification_strain, y.densification_strain))
+    EXPECT_TRUE(near_opt(x.stress, y.stress) && near_opt(x.modulus, y.modulus) && near_opt(x.densification_strain, y.densification_strain) &&
+                near_opt(x.layer, y.layer))
         << "cushion material " << x.name;
     ASSERT_EQ(x.curve.size(), y.curve.size());
     for (std::size_t k = 0; k < x.curve.size(); ++k)

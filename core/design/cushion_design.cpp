@@ -157,6 +157,7 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
     DropProblem problem(system);
     d.verification = simulate(problem, DropObserver{});
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.steps = d.verification.stats.steps;
     if (!d.verification.complete) {
       d.runs.push_back(r);
       d.unmet.push_back("the verification run did not complete: " + d.verification.failure);
@@ -189,7 +190,7 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
       if (r.min_margin && *r.min_margin < 0)
         d.unmet.push_back("member " + std::to_string(weakest->a_id) + "-" + std::to_string(weakest->b_id) + " yields (margin " +
                           num4(*r.min_margin) + ") at a peak of " + num4(r.peak_g) + " g: about " +
-                          num4(std::floor(((target.g + 1) * (1 + *r.min_margin) - 1) * 10) / 10) +
+                          num4(std::floor(((r.peak_g + 1) * (1 + *r.min_margin) - 1) * 10) / 10) +
                           " g or less keeps it elastic, else the frame needs a stronger section");
       else
         d.met = true;

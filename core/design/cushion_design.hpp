@@ -67,6 +67,7 @@ struct DesignRun {
   int peak_node = 0;       // its node (internal index)
   int bottomed = 0;        // pads that bottomed
   std::optional<double> min_margin;
+  long steps = 0;          // the integrator's
   double wall_time_s = 0;
 };
 

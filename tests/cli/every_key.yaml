@@ -29,7 +29,7 @@ masses:
 loads:
   - {node: 2, force: -500.0}
 cushion_materials:
-  honeycomb: {stress: 4.0e5, modulus: 2.0e7, densification_strain: 0.7}
+  honeycomb: {stress: 4.0e5, modulus: 2.0e7, densification_strain: 0.7, layer: 0.0127}
   foam:
     modulus: 1.0e7
     curve: [[0.0, 0.0], [0.05, 2.0e5], [0.5, 2.5e5], [0.8, 1.5e6]]

@@ -17,6 +17,7 @@ usage: check_design.py DROPGRID SOURCE_DIR WORK_DIR
 3. A stacks file with a word that is not a node id: exit 2, FILE:LINE in the message.
 4. The truck example with its pads where every node carries weight (--stacks auto): each stack
    carries its node's own weight, the design is met.
+5. The truck with a yield stress its frame exceeds: exit 3, the member named, files written.
 """
 import csv
 import json
@@ -108,6 +109,15 @@ truck = rows(os.path.join(out4, "design.csv"))
 check(len(truck) == 40, f"{len(truck)} stacks under the truck's 40 nodes")
 ratios = [float(p["force"]) / float(p["tributary_weight"]) for p in truck]
 check(max(ratios) - min(ratios) < 1e-9 * max(ratios), "truck stacks not in proportion to their nodes' weights")
+
+# 5. A frame that yields at the target (the truck's steel given a 3,000 psi yield): exit 3, the
+#    member and its margin named, the files written all the same.
+out5 = os.path.join(work, "truck_yields")
+r = run("design", os.path.join(source, "examples", "truck", "truck.yaml"), "--g", "12", "--out", out5, "-q",
+        "--set", "materials.steel.yield=3000")
+check(r.returncode == 3 and "yields (margin -" in r.stderr, f"yielding frame: exit {r.returncode}, {r.stderr!r}")
+check(all(os.path.exists(os.path.join(out5, f)) for f in ("model.yaml", "design.csv", "report.html")), "yielding frame: files missing")
+check("does not meet its target" in open(os.path.join(out5, "report.html")).read(), "yielding frame: the report does not say so")
 
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")
