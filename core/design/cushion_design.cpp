@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "core/drop/drop_problem.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/model/rigid_drop.hpp"
 #include "core/structure/structural_system.hpp"
 
@@ -15,13 +15,6 @@ namespace dropgrid {
 namespace {
 
 double gravity_of(const Model& model) { return model.gravity > 0 ? model.gravity : standard_gravity(model.units); }
-
-// Four significant digits: enough for a message about a design.
-std::string num4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 
 std::string id_of(const Model& model, int node) { return std::to_string(model.nodes[static_cast<std::size_t>(node)].id); }
 
@@ -74,12 +67,12 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
   auto stack_for = [&](double crush, int& layers) { return stack_thickness(crush / kStrokeSizing, hc.eps, hc.layer, layers); };
   auto check_room = [&](double thickness, const std::string& what, bool hint) {
     if (!target.max_thickness || thickness <= *target.max_thickness * (1 + 1e-12)) return;
-    std::string message = what + " needs " + num4(thickness) + " " + length + " of honeycomb; the stacks may be " +
-                          num4(*target.max_thickness) + " " + length + " high";
+    std::string message = what + " needs " + short_number(thickness, 4) + " " + length + " of honeycomb; the stacks may be " +
+                          short_number(*target.max_thickness, 4) + " " + length + " high";
     if (hint) {
       const double usable = hc.layer ? std::floor(*target.max_thickness / *hc.layer + 1e-12) * *hc.layer : *target.max_thickness;
       const double g_min = speed * speed / (2 * gravity_of(model) * hc.eps * kStrokeSizing * usable);
-      message += usable > 0 ? ": the deceleration must be at least " + num4(std::ceil(g_min * 100) / 100) + " g from this drop"
+      message += usable > 0 ? ": the deceleration must be at least " + short_number(std::ceil(g_min * 100) / 100, 4) + " g from this drop"
                             : ": not even one layer fits";
     }
     throw ModelError("", message);
@@ -87,9 +80,9 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
   int layers = 0;
   const double first_crush = crush_needed(model, speed, target.g);
   const double first_thickness = stack_for(first_crush, layers);
-  check_room(first_thickness, "stopping from " + num4(speed) + " " + length + "/s at " + num4(target.g) + " g (crush " +
-                                  num4(first_crush) + " " + length + ", strain " + num4(hc.eps) + ", " +
-                                  num4(100 * (1 - kStrokeSizing)) + " % of the stroke to spare)", true);
+  check_room(first_thickness, "stopping from " + short_number(speed, 4) + " " + length + "/s at " + short_number(target.g, 4) + " g (crush " +
+                                  short_number(first_crush, 4) + " " + length + ", strain " + short_number(hc.eps, 4) + ", " +
+                                  short_number(100 * (1 - kStrokeSizing), 4) + " % of the stroke to spare)", true);
 
   const std::size_t np = target.pad_nodes.size();
   d.pads.resize(np);
@@ -136,10 +129,10 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
       DesignedPad& p = d.pads[j];
       const double crush = rigid_crush * std::max(1.0, crush_ratio[j]);
       p.thickness = stack_for(crush, p.layers);
-      check_room(p.thickness, crush_ratio[j] > 1 ? "the stack on node " + id_of(model, p.node) + " (it crushes " + num4(crush_ratio[j]) +
-                                                       " times the rigid body's " + num4(rigid_crush) + " " + length + ")"
-                                                 : "stopping at the mean " + num4(r.mean_g) + " g that keeps the peaks below " +
-                                                       num4(target.g) + " g",
+      check_room(p.thickness, crush_ratio[j] > 1 ? "the stack on node " + id_of(model, p.node) + " (it crushes " + short_number(crush_ratio[j], 4) +
+                                                       " times the rigid body's " + short_number(rigid_crush, 4) + " " + length + ")"
+                                                 : "stopping at the mean " + short_number(r.mean_g, 4) + " g that keeps the peaks below " +
+                                                       short_number(target.g, 4) + " g",
                  crush_ratio[j] <= 1);
       p.force = scale * d.distribution.force[j];
       p.area = p.force / hc.stress;
@@ -189,8 +182,8 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
     if (in_band && !thickened) {
       if (r.min_margin && *r.min_margin < 0)
         d.unmet.push_back("member " + std::to_string(weakest->a_id) + "-" + std::to_string(weakest->b_id) + " yields (margin " +
-                          num4(*r.min_margin) + ") at a peak of " + num4(r.peak_g) + " g: about " +
-                          num4(std::floor(((r.peak_g + 1) * (1 + *r.min_margin) - 1) * 10) / 10) +
+                          short_number(*r.min_margin, 4) + ") at a peak of " + short_number(r.peak_g, 4) + " g: about " +
+                          short_number(std::floor(((r.peak_g + 1) * (1 + *r.min_margin) - 1) * 10) / 10, 4) +
                           " g or less keeps it elastic, else the frame needs a stronger section");
       else
         d.met = true;
@@ -220,14 +213,14 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
   if (!d.met && d.unmet.empty()) {
     const DesignRun& r = d.runs.back();
     if (r.peak_g > target.g * (1 + 1e-9) || r.peak_g < (1 - target.band) * target.g)
-      d.unmet.push_back("after " + std::to_string(d.runs.size()) + " runs the main masses peak at " + num4(r.peak_g) +
-                        " g (node " + id_of(model, r.peak_node) + "), outside " + num4((1 - target.band) * target.g) + " to " +
-                        num4(target.g) + " g");
+      d.unmet.push_back("after " + std::to_string(d.runs.size()) + " runs the main masses peak at " + short_number(r.peak_g, 4) +
+                        " g (node " + id_of(model, r.peak_node) + "), outside " + short_number((1 - target.band) * target.g, 4) + " to " +
+                        short_number(target.g, 4) + " g");
     for (const DesignedPad& p : d.pads)
       if (p.bottomed)
         d.unmet.push_back("the stack on node " + id_of(model, p.node) + " still bottoms");
       else if (p.stroke_used > kStrokeLimit * p.stroke * (1 + 1e-9))
-        d.unmet.push_back("the stack on node " + id_of(model, p.node) + " uses " + num4(p.stroke_used) + " of its " + num4(p.stroke) + " " +
+        d.unmet.push_back("the stack on node " + id_of(model, p.node) + " uses " + short_number(p.stroke_used, 4) + " of its " + short_number(p.stroke, 4) + " " +
                           length + " of stroke");
   }
   d.model = m;

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/linalg/sparse_cholesky.hpp"
 #include "core/model/assembly.hpp"
 #include "core/model/dof_map.hpp"
@@ -113,8 +114,8 @@ Balance balance_rows(const Model& model, const std::vector<int>& pads, const std
   const Eigen::Matrix3d u = svd.matrixU();
   for (Eigen::Index i = rank; i < 3; ++i)
     if (std::abs(u.col(i).dot(rhs)) > 1e-9 * rhs.norm())
-      throw ModelError("cushions", "the pads lie on one line that misses the centre of mass (" + std::to_string(cg_x) + ", " +
-                                       std::to_string(cg_y) + "): they cannot hold the weight level");
+      throw ModelError("cushions", "the pads lie on one line that misses the centre of mass (" + short_number(cg_x, 4) + ", " + short_number(cg_y, 4) +
+                                       "): they cannot hold the weight level");
   return {u.leftCols(rank).transpose() * c, u.leftCols(rank).transpose() * rhs};
 }
 
@@ -331,7 +332,7 @@ PadDistribution distribute_weight(const Model& model, const std::vector<int>& pa
   for (std::size_t j = 0; j < np; ++j) {
     if (!(d.force[j] > 0))
       throw ModelError(pad_key(j), "the pad on node " + std::to_string(model.nodes[static_cast<std::size_t>(pads[j])].id) +
-                                       " would have to pull (" + std::to_string(d.force[j]) +
+                                       " would have to pull (" + short_number(d.force[j], 4) +
                                        ") to hold the structure level: move it nearer the weight, or add pads beyond the masses it balances");
     d.tributary_weight[j] = d.force[j] / (g + 1);
   }
