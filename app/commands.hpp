@@ -63,6 +63,15 @@ struct DesignArgs {
   std::vector<std::string> settings;    // --set KEY=VALUE
 };
 
+struct ImportArgs {
+  std::string input;   // the other program's file
+  std::string output;  // the model file to write
+  int structure = 1, run = 1;  // deck1970: which structure of the deck, and which of its runs
+};
+
+/// An input deck of the 1970 program as a model file.
+int run_import_deck1970(const ImportArgs& args);
+
 /// 0 when the design meets its target, 3 when it does not (its files written all the same).
 int run_design(const DesignArgs& args);
 

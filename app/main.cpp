@@ -73,6 +73,15 @@ int main(int argc, char** argv) {
   design_cmd->add_option("--set", design.settings, kSetHelp)->allow_extra_args(false);
   design_cmd->add_flag("-q,--quiet", design.quiet, "print nothing but errors");
 
+  app::ImportArgs import_args;
+  CLI::App* import_cmd = cli.add_subcommand("import", "write a model file from another program's input");
+  import_cmd->require_subcommand(1);
+  CLI::App* deck_cmd = import_cmd->add_subcommand("deck1970", "an input deck of the report's 1970 program (docs/deck1970.md)");
+  deck_cmd->add_option("deck", import_args.input, "the deck: one card per line, the program's fixed columns")->required();
+  deck_cmd->add_option("-o,--out", import_args.output, "the model file to write")->required();
+  deck_cmd->add_option("--structure", import_args.structure, "which structure of the deck (default 1)")->check(app::kPositive);
+  deck_cmd->add_option("--run", import_args.run, "which run card of that structure (default 1)")->check(app::kPositive);
+
   app::PlotArgs plot;
   CLI::App* plot_cmd = cli.add_subcommand("plot", "plot histories of one run, or overlay several runs (gnuplot; PNG or SVG)");
   plot_cmd->add_option("runs", plot.runs, "run folders (the --out of dropgrid run); several are overlaid")->required();
@@ -262,6 +271,7 @@ int main(int argc, char** argv) {
     if (*modes_cmd) return app::run_modes(modes);
     if (*run_cmd) return app::run_drop(run);
     if (*design_cmd) return app::run_design(design);
+    if (*deck_cmd) return app::run_import_deck1970(import_args);
     if (*sweep_cmd) return app::run_sweep(sweep);
     if (*plot_cmd) return app::run_plot(plot);
     if (*report_cmd) return app::run_report(report);

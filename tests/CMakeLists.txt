@@ -15,6 +15,7 @@ dropgrid_add_test(test_elements test_elements.cpp)
 dropgrid_add_test(test_frames test_frames.cpp)
 dropgrid_add_test(test_attitude test_attitude.cpp)
 dropgrid_add_test(test_design test_design.cpp)
+dropgrid_add_test(test_deck1970 test_deck1970.cpp)
 dropgrid_add_test(test_sweep_plan test_sweep_plan.cpp)
 dropgrid_add_test(test_assembly test_assembly.cpp)
 dropgrid_add_test(test_condensation test_condensation.cpp)
@@ -64,9 +65,15 @@ dropgrid_cli_test(missing_file STATUS 2 LINES 1 OUTPUT "no_such_model.yaml: cann
 dropgrid_cli_test(mechanism STATUS 2 LINES 1 ABSENT modes.json
   OUTPUT "mechanism\\.yaml:8:[0-9]+: nodes\\.[123]: mechanism: the massless DOF rx of node [123] is not held"
   ARGS modes ${cli_dir}/mechanism.yaml)
+# The 1970 program's decks: the M37 deck imports; a card that does not parse is named, nothing written.
+dropgrid_cli_test(import_deck STATUS 0 FILE m37.yaml OUTPUT "wrote m37.yaml: 9 nodes, 6 members, 2 springs, 6 masses, 5 pads"
+  ARGS import deck1970 ${PROJECT_SOURCE_DIR}/examples/m37/m37_1970.deck -o m37.yaml)
+dropgrid_cli_test(import_bad_deck STATUS 2 LINES 1 ABSENT m37.yaml
+  OUTPUT "bad_columns\\.deck: card 4: columns 21-40: '              0\\.3x93' is not a number \\(F20\\.4\\)"
+  ARGS import deck1970 ${cli_dir}/bad_columns.deck -o m37.yaml)
 # Command-line mistakes: one "dropgrid: error:" line that says what is allowed, exit status 2.
 dropgrid_cli_test(no_subcommand STATUS 2 LINES 1
-  OUTPUT "^dropgrid: error: no command given. the commands are: modes, run, design, plot, report, show, sweep, generate, help" ARGS)
+  OUTPUT "^dropgrid: error: no command given. the commands are: modes, run, design, import, plot, report, show, sweep, generate, help" ARGS)
 dropgrid_cli_test(unknown_subcommand STATUS 2 LINES 1
   OUTPUT "^dropgrid: error: unknown command 'rnu' \\(did you mean 'run'\\?\\). the commands are: modes, run,"
   ARGS rnu model.yaml)
