@@ -3,13 +3,20 @@
 // mass, and the design proved by its drop.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "core/design/cushion_design.hpp"
 #include "core/drop/drop_problem.hpp"
+#include "core/model/assembly.hpp"
+#include "core/model/dof_map.hpp"
+#include "core/model/element_list.hpp"
 #include "core/structure/structural_system.hpp"
 #include "core/error.hpp"
 #include "io/model_reader.hpp"
@@ -134,6 +141,86 @@ TEST(PadDistribution, LeastBendingGivesTheContinuousBeamsReactions) {
   EXPECT_NEAR(force_on(m, pads, d, 1), 5 * p / 16, 1e-9 * p);
   EXPECT_NEAR(force_on(m, pads, d, 3), 22 * p / 16, 1e-9 * p);
   EXPECT_NEAR(force_on(m, pads, d, 5), 5 * p / 16, 1e-9 * p);
+}
+
+// The least-bending forces computed another way: the structure resting on rigid supports at its
+// pads, by a dense solve of the free DOFs (K_ff u_f = -l_f, P = l_s + K_sf u_f), with no KKT
+// system, no held pads and no CHOLMOD. Over random plates (sizes, member rigidities, node
+// weights, some massless nodes, random pad sets) they must agree; where a pad would have to pull,
+// the dense reactions must show it too.
+TEST(PadDistribution, LeastBendingIsTheStructuresReactionsOnRigidSupports) {
+  int compared = 0, pulling = 0;
+  for (unsigned seed = 1; seed <= 80; ++seed) {
+    std::mt19937 gen(seed);
+    std::uniform_int_distribution<int> size(3, 6);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const int nx = size(gen), ny = size(gen);
+    std::string t = "units: ips\nsections:\n  s: {EI: " + std::to_string(1e6 * (1 + 9 * unit(gen))) + ", GJ: " +
+                    std::to_string(1e6 * (1 + 9 * unit(gen))) + "}\nnodes:\n";
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) t += "  " + std::to_string(1 + i + nx * j) + ": [" + std::to_string(12 * i) + ", " + std::to_string(10 * j) + "]\n";
+    t += "members:\n";
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int n = 1 + i + nx * j;
+        if (i + 1 < nx) t += "  - {nodes: [" + std::to_string(n) + ", " + std::to_string(n + 1) + "], section: s}\n";
+        if (j + 1 < ny) t += "  - {nodes: [" + std::to_string(n) + ", " + std::to_string(n + nx) + "], section: s}\n";
+      }
+    t += "masses:\n";
+    std::vector<int> pads_id;
+    for (int n = 1; n <= nx * ny; ++n) {
+      if (unit(gen) < 0.8) t += "  - {node: " + std::to_string(n) + ", weight: " + std::to_string(5 + 50 * unit(gen)) + "}\n";
+      const int i = (n - 1) % nx, j = (n - 1) / nx;
+      const bool corner = (i == 0 || i == nx - 1) && (j == 0 || j == ny - 1);
+      if (corner || unit(gen) < 0.3) pads_id.push_back(n);
+    }
+    t += "drop: {height: 18.0}\nanalysis: {t_end: 0.05, output_interval: 1.0e-4}\n";
+    const Model m = read_model_text(t, "random.yaml").model;
+    std::vector<int> pads;
+    for (int id : pads_id) pads.push_back(m.node_index(id));
+    const double g = 10;
+
+    // The dense reactions.
+    const ElementList e = build_elements(m);
+    const DofMap dofs = DofMap::build(e, static_cast<int>(m.nodes.size()));
+    const Eigen::MatrixXd k = Eigen::MatrixXd(symmetric_from_lower(assemble_lower(e, dofs, Contribution::stiffness)));
+    const std::vector<double> w = node_weights(m);
+    std::vector<int> support, free;
+    for (int q = 0; q < dofs.n_active(); ++q) {
+      const NodeDof nd = dofs.dof(q);
+      const bool padded = nd.dof == Dof::w && std::find(pads.begin(), pads.end(), nd.node) != pads.end();
+      (padded ? support : free).push_back(q);
+    }
+    auto load = [&](int q) { const NodeDof nd = dofs.dof(q); return nd.dof == Dof::w ? (g + 1) * w[static_cast<std::size_t>(nd.node)] : 0.0; };
+    const auto nf = static_cast<Eigen::Index>(free.size()), ns = static_cast<Eigen::Index>(support.size());
+    Eigen::MatrixXd kff(nf, nf), ksf(ns, nf);
+    Eigen::VectorXd lf(nf);
+    for (Eigen::Index a = 0; a < nf; ++a) {
+      lf[a] = load(free[static_cast<std::size_t>(a)]);
+      for (Eigen::Index b = 0; b < nf; ++b) kff(a, b) = k(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
+      for (Eigen::Index s = 0; s < ns; ++s) ksf(s, a) = k(support[static_cast<std::size_t>(s)], free[static_cast<std::size_t>(a)]);
+    }
+    const Eigen::VectorXd uf = kff.ldlt().solve(-lf);
+    std::map<int, double> reaction;  // node index -> force
+    for (Eigen::Index s = 0; s < ns; ++s) reaction[dofs.dof(support[static_cast<std::size_t>(s)]).node] = load(support[static_cast<std::size_t>(s)]) + ksf.row(s).dot(uf);
+    double total = 0, lowest = 1e300;
+    for (const auto& [node, f] : reaction) total += f, lowest = std::min(lowest, f);
+
+    try {
+      const PadDistribution d = distribute_weight(m, pads, g, DistributionRule::stiffness);
+      for (std::size_t q = 0; q < pads.size(); ++q)
+        EXPECT_NEAR(d.force[q], reaction.at(pads[q]), 1e-8 * total) << "seed " << seed << ", node " << m.nodes[static_cast<std::size_t>(pads[q])].id;
+      ++compared;
+    } catch (const ModelError& err) {
+      ASSERT_NE(std::string(err.what()).find("would have to pull"), std::string::npos) << "seed " << seed << ": " << err.what();
+      EXPECT_LE(lowest, 1e-9 * total) << "seed " << seed << ": a pad said to pull, but every reaction pushes";
+      ++pulling;
+    }
+  }
+  // Both outcomes are exercised: a continuous plate on random supports often lifts off some
+  // (measured: 16 of the first 40 seeds compared, 24 with a pad that would pull).
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(pulling, 1);
 }
 
 TEST(PadDistribution, TributaryRuleCutsTheBeamIntoTheReportsFreeBodies) {
