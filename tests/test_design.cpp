@@ -255,6 +255,16 @@ TEST(PadDistribution, TheM37ModelGetsTheReportsPadForces) {
   double sum = 0;
   for (double f : d.force) sum += f;
   EXPECT_NEAR(sum, 12 * 71.2, 1e-9);  // the whole weight, 20 + 30 + 10 + 10 + 0.6 + 0.6 lb, times G + 1
+
+  // The report's pad sizes at its 4,000 psf (27.78 psi): A = 3 x 2 7/8 in, B = C = 2 1/2 x 2 5/8,
+  // D = E = 2 x 2 1/8, each side to the eighth of an inch: the areas F / S agree within what
+  // rounding both sides by up to 1/16 in gives, (1/16)(1/s1 + 1/s2) of the area.
+  const double stress = 4000.0 / 144.0;
+  auto side_rounding = [](double s1, double s2) { return (1.0 / 16) * (1 / s1 + 1 / s2); };
+  EXPECT_NEAR(a / stress, 3 * 2.875, side_rounding(3, 2.875) * 3 * 2.875);
+  EXPECT_NEAR(b / stress, 2.5 * 2.625, side_rounding(2.5, 2.625) * 2.5 * 2.625);
+  EXPECT_NEAR((b + c) / stress, 2 * 2.5 * 2.625, side_rounding(2.5, 2.625) * 2 * 2.5 * 2.625);
+  EXPECT_NEAR(force_on(m, pads, d, 13) / stress, 2 * 2.125, side_rounding(2, 2.125) * 2 * 2.125);
 }
 
 TEST(PadDistribution, AnOffCentreMassIsBalancedAboutTheCentreOfMass) {
