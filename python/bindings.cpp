@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/design/cushion_design.hpp"
 #include "core/drop/drop_problem.hpp"
 #include "core/drop/drop_simulation.hpp"
 #include "core/error.hpp"
@@ -267,6 +268,66 @@ double native_run_seconds(const NativeModel& m, int repeats) {
   return times[times.size() / 2];
 }
 
+// `dropgrid design` on a model in memory (core/design): its stacks, runs and the designed model's
+// text; the GIL released while it runs.
+py::dict design_of(const NativeModel& n, double g, const std::optional<std::string>& material, const py::object& stacks, double band,
+                   std::optional<double> max_thickness, const std::string& rule) {
+  const Model& model = n.loaded.model;
+  if (rule != "tributary" && rule != "stiffness") throw std::invalid_argument("rule must be tributary or stiffness");
+  DesignTarget t;
+  t.g = g;
+  t.band = band;
+  t.max_thickness = max_thickness;
+  t.rule = rule == "stiffness" ? DistributionRule::stiffness : DistributionRule::tributary;
+  for (std::size_t i = 0; i < model.cushion_materials.size(); ++i)
+    if (!material || model.cushion_materials[i].name == *material) t.material = static_cast<int>(i);
+  if (t.material < 0 || (!material && model.cushion_materials.size() != 1))
+    throw std::invalid_argument(material ? "material '" + *material + "' is not one of the model's cushion_materials"
+                                         : std::string("name the honeycomb: the model has ") + std::to_string(model.cushion_materials.size()) +
+                                               " cushion materials");
+  if (stacks.is_none() || (py::isinstance<py::str>(stacks) && stacks.cast<std::string>() == "given")) {
+    if (stacks.is_none() && model.cushions.empty()) {
+      t.pad_nodes = weight_carrying_nodes(model, kMainShare);
+    } else {
+      if (model.cushions.empty()) throw std::invalid_argument("stacks='given': the model has no cushions");
+      for (const Cushion& c : model.cushions) t.pad_nodes.push_back(c.node);
+    }
+  } else if (py::isinstance<py::str>(stacks)) {
+    if (stacks.cast<std::string>() != "auto") throw std::invalid_argument("stacks must be 'auto', 'given' or a list of node ids");
+    t.pad_nodes = weight_carrying_nodes(model, kMainShare);
+  } else {
+    for (const py::handle id : stacks) {
+      const int node = model.node_index(id.cast<int>());
+      if (node < 0) throw std::invalid_argument("stacks: node " + std::to_string(id.cast<int>()) + " is not in the model");
+      t.pad_nodes.push_back(node);
+    }
+  }
+  CushionDesign d;
+  {
+    py::gil_scoped_release release;
+    try {
+      d = design_cushions(model, t);
+    } catch (const ModelError& e) {
+      throw n.loaded.sources.error(e);
+    } catch (const MechanismError& e) {
+      throw n.loaded.sources.error(e);
+    }
+  }
+  auto id = [&](int node) { return model.nodes[static_cast<std::size_t>(node)].id; };
+  py::list pads, runs;
+  for (const DesignedPad& p : d.pads)
+    pads.append(py::dict("node"_a = id(p.node), "area"_a = p.area, "thickness"_a = p.thickness,
+                         "layers"_a = p.layers > 0 ? py::object(py::int_(p.layers)) : py::object(py::none()), "force"_a = p.force,
+                         "tributary_weight"_a = p.tributary_weight, "stroke"_a = p.stroke, "stroke_used"_a = p.stroke_used,
+                         "bottomed"_a = p.bottomed));
+  for (const DesignRun& r : d.runs)
+    runs.append(py::dict("scale"_a = r.scale, "mean_g"_a = r.mean_g, "peak_g"_a = r.peak_g, "peak_node"_a = id(r.peak_node),
+                         "bottomed"_a = r.bottomed, "min_margin"_a = r.min_margin ? py::object(py::float_(*r.min_margin)) : py::object(py::none()),
+                         "steps"_a = r.steps, "wall_time_s"_a = r.wall_time_s));
+  return py::dict("met"_a = d.met, "unmet"_a = d.unmet, "pads"_a = pads, "runs"_a = runs, "model_yaml"_a = model_yaml(d.model),
+                  "rule"_a = std::string(distribution_rule_name(d.distribution.rule)));
+}
+
 }  // namespace
 }  // namespace dropgrid::python
 
@@ -311,6 +372,7 @@ PYBIND11_MODULE(_dropgrid, m) {
         return run_result(run_model(n, integrator, progress));
       }, "Simulates the drop, the GIL released: columns, table (numpy), events, summary (summary.json's text)")
       .def("modes", &modes_of, "Natural frequencies and shapes of the free structure")
+      .def("design", &design_of, "Honeycomb stacks for a deceleration, proved by runs (core/design)")
       .def("native_run_seconds", &native_run_seconds, "Median wall time of the run's work in C++ (the binding's baseline)");
 
   m.def("read_file", [](const std::string& path) {
@@ -320,5 +382,10 @@ PYBIND11_MODULE(_dropgrid, m) {
   }, "A model file read and checked: (NativeModel, its data as Python objects)");
   m.def("read_text", [](const std::string& text, const std::string& name) { return NativeModel{read_model_text(text, name)}; },
         "Model text (YAML or JSON) read and checked; name stands for the file in errors");
+  m.def("read_text_with_data", [](const std::string& text, const std::string& name) {
+    NativeModel n{read_model_text(text, name)};
+    py::object data = document_value(*n.loaded.sources.document(), n.loaded.sources.document()->root());
+    return py::make_tuple(std::move(n), data);
+  }, "Model text read and checked: (NativeModel, its data as Python objects)");
   m.def("write_result", &write_result, "A result folder from results in memory (io/results_writer)");
 }

@@ -24,7 +24,7 @@ from typing import Any, Dict, List, Optional
 from . import _dropgrid
 from ._dropgrid import ModelError
 
-__all__ = ["Model", "ModelError", "Modes", "Result", "modes", "read_model", "run"]
+__all__ = ["Design", "Model", "ModelError", "Modes", "Result", "design", "modes", "read_model", "run"]
 
 ModelError.__doc__ = """A model that does not follow the contract: one line "FILE:LINE:COLUMN: KEY: what is wrong".
 
@@ -285,3 +285,34 @@ class Modes:
 def modes(model: Model, n: int = 12, method: str = "auto") -> Modes:
     """The lowest ``n`` natural frequencies and mode shapes (as ``dropgrid modes``)."""
     return Modes(model._native.modes(int(n), method))
+
+
+class Design:
+    """Honeycomb stacks sized for a deceleration and proved by runs (as ``dropgrid design``):
+    ``met`` and, where not, ``unmet`` (what fails, by how much); ``pads`` (one dict per stack:
+    node, area, thickness, layers, force, tributary_weight, stroke, stroke_used, bottomed);
+    ``runs`` (scale, mean_g, peak_g, peak_node, bottomed, min_margin, steps, wall_time_s);
+    ``model``, the model with the stacks."""
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.met: bool = raw["met"]
+        self.unmet: List[str] = list(raw["unmet"])
+        self.pads: List[Dict[str, Any]] = list(raw["pads"])
+        self.runs: List[Dict[str, Any]] = list(raw["runs"])
+        self.rule: str = raw["rule"]
+        native, data = _dropgrid.read_text_with_data(raw["model_yaml"], "<design>")
+        self.model = Model(native, data, "<design>")
+
+    def __repr__(self) -> str:
+        state = "met" if self.met else "not met"
+        return f"<dropgrid.Design {state}, {len(self.pads)} stacks, {len(self.runs)} runs, {self.rule} rule>"
+
+
+def design(model: Model, g: float, material: Optional[str] = None, stacks: Any = None, band: float = 0.05,
+           max_thickness: Optional[float] = None, rule: str = "tributary") -> Design:
+    """Sizes honeycomb stacks so that the main masses of ``model`` peak at no more than ``g`` and no
+    less than (1 - band) g, as ``dropgrid design`` does. ``material``: a cushion material of the
+    model (default its only one); ``stacks``: ``None`` (the model's pads, or 'auto' without any),
+    ``'auto'``, ``'given'`` or a list of node ids; ``rule``: 'tributary' or 'stiffness'. The GIL is
+    released while it runs."""
+    return Design(model._native.design(float(g), material, stacks, float(band), max_thickness, rule))

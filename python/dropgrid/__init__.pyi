@@ -64,3 +64,15 @@ class Modes:
     method: str
 
 def modes(model: Model, n: int = ..., method: str = ...) -> Modes: ...
+
+class Design:
+    met: bool
+    unmet: List[str]
+    pads: List[Dict[str, Any]]
+    runs: List[Dict[str, Any]]
+    rule: str
+    model: Model
+    def __init__(self, raw: Dict[str, Any]) -> None: ...
+
+def design(model: Model, g: float, material: Optional[str] = ..., stacks: Any = ..., band: float = ...,
+           max_thickness: Optional[float] = ..., rule: str = ...) -> Design: ...

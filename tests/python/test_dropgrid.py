@@ -5,6 +5,7 @@ build tree's module and DROPGRID_BINARY, DROPGRID_SOURCE_DIR set."""
 
 import _thread
 import concurrent.futures
+import csv
 import json
 import os
 import subprocess
@@ -184,3 +185,34 @@ def test_modes_equal_the_command_line(tmp_path):
     np.testing.assert_allclose(modes.frequencies_hz, cli_hz, rtol=1e-12, atol=1e-12)
     assert modes.shapes.shape == (len(modes.dofs), 6)
     assert modes.rigid_modes == 2  # M37 is free: it rises and pitches as a rigid body
+
+
+HONEYCOMB = {"paper": {"stress": 27.7778, "densification_strain": 0.7, "layer": 0.5}}
+
+
+def test_design_equals_the_command_line(tmp_path):
+    # The same library behind both: the stacks and the designed model equal to the last digit.
+    subprocess.run([BINARY, "design", M37, "--g", "11", "--out", str(tmp_path), "-q", "--set",
+                    "cushion_materials=" + json.dumps(HONEYCOMB)], check=True)
+    model = dropgrid.read_model(M37)
+    model.set("cushion_materials", HONEYCOMB)
+    d = dropgrid.design(model, 11)
+    assert d.met and not d.unmet and d.rule == "tributary"
+    with open(tmp_path / "design.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["node"]) for r in rows] == [p["node"] for p in d.pads]
+    for r, p in zip(rows, d.pads):
+        assert float(r["area"]) == p["area"] and float(r["thickness"]) == p["thickness"]
+    # The designed model runs, its stacks where the design put them, and peaks at most G.
+    assert [c["node"] for c in d.model.get("cushions")] == [p["node"] for p in d.pads]
+    result = dropgrid.run(d.model)
+    assert max(result.peak_g(n) for n in (1, 2)) <= 11 * (1 + 1e-9)
+
+
+def test_design_errors_are_model_errors():
+    model = dropgrid.read_model(M37)
+    model.set("cushion_materials", HONEYCOMB)
+    with pytest.raises(dropgrid.ModelError, match="at least 9.53 g"):
+        dropgrid.design(model, 5, max_thickness=3)
+    with pytest.raises(ValueError, match="not in the model"):
+        dropgrid.design(model, 11, stacks=[1, 999])
