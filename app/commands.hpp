@@ -72,6 +72,16 @@ struct ImportArgs {
 /// An input deck of the 1970 program as a model file.
 int run_import_deck1970(const ImportArgs& args);
 
+struct ExportArgs {
+  std::string model;
+  std::string output;
+  int modes = 10;  // of the *FREQUENCY step
+  std::vector<std::string> settings;  // --set KEY=VALUE
+};
+
+/// A model as a CalculiX input file with a *FREQUENCY step.
+int run_export_inp(const ExportArgs& args);
+
 /// 0 when the design meets its target, 3 when it does not (its files written all the same).
 int run_design(const DesignArgs& args);
 

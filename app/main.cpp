@@ -82,6 +82,15 @@ int main(int argc, char** argv) {
   deck_cmd->add_option("--structure", import_args.structure, "which structure of the deck (default 1)")->check(app::kPositive);
   deck_cmd->add_option("--run", import_args.run, "which run card of that structure (default 1)")->check(app::kPositive);
 
+  app::ExportArgs export_args;
+  CLI::App* export_cmd = cli.add_subcommand("export", "write another program's input from a model file");
+  export_cmd->require_subcommand(1);
+  CLI::App* inp_cmd = export_cmd->add_subcommand("inp", "a CalculiX/Abaqus input file with a *FREQUENCY step (docs/calculix.md)");
+  inp_cmd->add_option("model", export_args.model, "model file (YAML or JSON)")->required();
+  inp_cmd->add_option("-o,--out", export_args.output, "the .inp file to write")->required();
+  inp_cmd->add_option("--modes", export_args.modes, "modes of the *FREQUENCY step (default 10)")->check(CLI::Range(1, 10000));
+  inp_cmd->add_option("--set", export_args.settings, kSetHelp)->allow_extra_args(false);
+
   app::PlotArgs plot;
   CLI::App* plot_cmd = cli.add_subcommand("plot", "plot histories of one run, or overlay several runs (gnuplot; PNG or SVG)");
   plot_cmd->add_option("runs", plot.runs, "run folders (the --out of dropgrid run); several are overlaid")->required();
@@ -272,6 +281,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return app::run_drop(run);
     if (*design_cmd) return app::run_design(design);
     if (*deck_cmd) return app::run_import_deck1970(import_args);
+    if (*inp_cmd) return app::run_export_inp(export_args);
     if (*sweep_cmd) return app::run_sweep(sweep);
     if (*plot_cmd) return app::run_plot(plot);
     if (*report_cmd) return app::run_report(report);

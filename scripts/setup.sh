@@ -21,6 +21,7 @@ packages=(
   libbenchmark-dev
   libopenmpi-dev openmpi-bin  # dropgrid sweep across machines (mpirun -np N)
   chromium python3-vtk9 python3-numpy  # tests: the report renders; the ParaView series reads back
+  calculix-ccx           # tests: dropgrid export inp against CalculiX's frequencies
 )
 
 bash "$(dirname "$0")/install_missing.sh" setup "${packages[@]}"

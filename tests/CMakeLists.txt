@@ -73,7 +73,7 @@ dropgrid_cli_test(import_bad_deck STATUS 2 LINES 1 ABSENT m37.yaml
   ARGS import deck1970 ${cli_dir}/bad_columns.deck -o m37.yaml)
 # Command-line mistakes: one "dropgrid: error:" line that says what is allowed, exit status 2.
 dropgrid_cli_test(no_subcommand STATUS 2 LINES 1
-  OUTPUT "^dropgrid: error: no command given. the commands are: modes, run, design, import, plot, report, show, sweep, generate, help" ARGS)
+  OUTPUT "^dropgrid: error: no command given. the commands are: modes, run, design, import, export, plot, report, show, sweep, generate, help" ARGS)
 dropgrid_cli_test(unknown_subcommand STATUS 2 LINES 1
   OUTPUT "^dropgrid: error: unknown command 'rnu' \\(did you mean 'run'\\?\\). the commands are: modes, run,"
   ARGS rnu model.yaml)
@@ -213,6 +213,18 @@ add_test(NAME design.cli
          COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/design/check_design.py $<TARGET_FILE:dropgrid> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/design)
 set_tests_properties(design.cli PROPERTIES LABELS results)
+# CalculiX cross-check of `dropgrid export inp`: skipped, with the reason, where ccx is missing
+# (scripts/setup.sh installs Debian's calculix-ccx).
+find_program(DROPGRID_CCX ccx)
+if(DROPGRID_CCX)
+  add_test(NAME calculix.frequencies
+           COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calculix/check_calculix.py $<TARGET_FILE:dropgrid> ${DROPGRID_CCX}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calculix)
+else()
+  add_test(NAME calculix.frequencies COMMAND ${CMAKE_COMMAND} -E echo "ccx (Debian's calculix-ccx) not found: the CalculiX cross-check is skipped")
+  set_tests_properties(calculix.frequencies PROPERTIES SKIP_REGULAR_EXPRESSION "is skipped")
+endif()
+set_tests_properties(calculix.frequencies PROPERTIES LABELS results)
 add_test(NAME results.run_m37_rotations
          COMMAND dropgrid run ${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml --out ${results_dir}/m37_rotations -q
                  --set output.rotations=true)
