@@ -211,7 +211,7 @@ std::string model_echo(const Model& m) {
                   F.c_str(), r.weight > 0 ? r.pad_force / r.weight : 0.0, r.deceleration_g);
     s << line;
   }
-  const double g = m.gravity > 0 ? m.gravity : standard_gravity(m.units);
+  const double g = model_gravity(m);
   std::snprintf(line, sizeof line, "drop: impact at %.4g %s/s (a free fall of %.4g %s)", r.impact_velocity, L.c_str(),
                 r.impact_velocity * r.impact_velocity / (2 * g), L.c_str());
   s << line;

@@ -14,8 +14,6 @@
 namespace dropgrid {
 namespace {
 
-double gravity_of(const Model& model) { return model.gravity > 0 ? model.gravity : standard_gravity(model.units); }
-
 std::string id_of(const Model& model, int node) { return std::to_string(model.nodes[static_cast<std::size_t>(node)].id); }
 
 // A stack that crushes `crush` at strain eps: its thickness, up to whole layers where given.
@@ -48,7 +46,7 @@ Honeycomb honeycomb_of(const Model& model, int material) {
 
 double impact_speed(const Model& model) { return std::abs(model.drop.velocity); }
 
-double crush_needed(const Model& model, double speed, double g) { return speed * speed / (2 * gravity_of(model) * g); }
+double crush_needed(const Model& model, double speed, double g) { return speed * speed / (2 * model_gravity(model) * g); }
 
 CushionDesign design_cushions(const Model& model, const DesignTarget& target, const std::function<void(const DesignRun&)>& on_run) {
   if (!(target.g > 0)) throw ModelError("", "the design deceleration must be positive");
@@ -71,13 +69,13 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
                           short_number(*target.max_thickness, 4) + " " + length + " high";
     if (hint) {
       const double usable = hc.layer ? std::floor(*target.max_thickness / *hc.layer + 1e-12) * *hc.layer : *target.max_thickness;
-      const double g_min = speed * speed / (2 * gravity_of(model) * hc.eps * kStrokeSizing * usable);
+      const double g_min = speed * speed / (2 * model_gravity(model) * hc.eps * kStrokeSizing * usable);
       message += usable > 0 ? ": the deceleration must be at least " + short_number(std::ceil(g_min * 100) / 100, 4) + " g from this drop"
                             : ": not even one layer fits";
     }
     throw ModelError("", message);
   };
-  int layers = 0;
+  int layers = 0;  // the thickness before the runs is only checked: each run sizes its own
   const double first_crush = crush_needed(model, speed, target.g);
   const double first_thickness = stack_for(first_crush, layers);
   check_room(first_thickness, "stopping from " + short_number(speed, 4) + " " + length + "/s at " + short_number(target.g, 4) + " g (crush " +
@@ -91,19 +89,16 @@ CushionDesign design_cushions(const Model& model, const DesignTarget& target, co
     DesignedPad& p = d.pads[j];
     p.node = target.pad_nodes[j];
     p.tributary_weight = d.distribution.tributary_weight[j];
-    p.thickness = first_thickness;
-    p.layers = layers;
     total_force += d.distribution.force[j];
   }
 
   // The model with the stacks: gaps and laws of pads it had on those nodes stay.
   Model m = model;
-  std::vector<Cushion> given = model.cushions;
   m.cushions.clear();
   for (std::size_t j = 0; j < np; ++j) {
     Cushion c;
     c.node = d.pads[j].node;
-    for (const Cushion& g : given)
+    for (const Cushion& g : model.cushions)
       if (g.node == c.node) c.gap = g.gap, c.law = g.law;
     c.material = target.material;
     m.cushions.push_back(c);

@@ -20,8 +20,6 @@
 namespace dropgrid {
 namespace {
 
-double gravity_of(const Model& model) { return model.gravity > 0 ? model.gravity : standard_gravity(model.units); }
-
 std::string pad_key(std::size_t j) { return "cushions[" + std::to_string(j) + "]"; }
 
 // The stiffness with the rows and columns of `held` removed (lower triangle), and the map from
@@ -67,7 +65,7 @@ std::vector<std::size_t> holding_pads(const Model& model, const std::vector<int>
 }  // namespace
 
 std::vector<double> node_weights(const Model& model) {
-  const double g = gravity_of(model);
+  const double g = model_gravity(model);
   std::vector<double> w(model.nodes.size(), 0.0);
   for (const MassEntry& m : model.masses) w[static_cast<std::size_t>(m.node)] += m.m * g;
   for (const Member& mem : model.members)

@@ -36,6 +36,8 @@ std::optional<double> pad_stroke(const Model& model, const Cushion& c) {
 
 double standard_gravity(UnitSystem units) { return units == UnitSystem::ips ? 386.088 : 9.80665; }
 
+double model_gravity(const Model& model) { return model.gravity > 0 ? model.gravity : standard_gravity(model.units); }
+
 const char* unit_system_name(UnitSystem units) { return units == UnitSystem::ips ? "ips" : "si"; }
 
 const char* integrator_name(Integrator integrator) {

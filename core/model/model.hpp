@@ -190,6 +190,8 @@ std::optional<double> pad_stroke(const Model& model, const Cushion& c);
 
 /// Standard gravity of a unit system (ips: 386.088 in/s², si: 9.80665 m/s²).
 double standard_gravity(UnitSystem units);
+/// The model's gravity: its own, or else its unit system's standard gravity.
+double model_gravity(const Model& model);
 const char* unit_system_name(UnitSystem units);
 const char* integrator_name(Integrator integrator);
 /// The integrator of that name (integrator_name's inverse); nullopt for none.

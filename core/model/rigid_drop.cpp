@@ -15,7 +15,7 @@ double pad_plateau_force(const Model& model, const Cushion& c) {
 
 RigidDrop rigid_drop(const Model& model) {
   RigidDrop r;
-  const double g = model.gravity > 0 ? model.gravity : standard_gravity(model.units);
+  const double g = model_gravity(model);
   auto add = [&](int node, double m) {
     r.weight += m * g;
     r.mass += m;
