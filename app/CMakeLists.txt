@@ -4,7 +4,7 @@ add_library(dropgrid_process STATIC process_start.cpp)
 target_include_directories(dropgrid_process PUBLIC ${PROJECT_SOURCE_DIR})
 dropgrid_target_defaults(dropgrid_process)
 
-add_executable(dropgrid main.cpp command_line.cpp show_command.cpp modes_command.cpp run_command.cpp design_command.cpp import_command.cpp sweep_command.cpp plot_command.cpp report_command.cpp generate_command.cpp)
+add_executable(dropgrid main.cpp command_line.cpp show_command.cpp modes_command.cpp run_command.cpp design_command.cpp import_command.cpp export_command.cpp sweep_command.cpp plot_command.cpp report_command.cpp generate_command.cpp)
 target_link_libraries(dropgrid PRIVATE dropgrid_io dropgrid_generators dropgrid_process CLI11::CLI11)
 # MPI (optional, on where found): a sweep's cases shared by the ranks of `mpirun -np N`.
 if(DROPGRID_MPI)

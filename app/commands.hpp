@@ -76,10 +76,13 @@ struct ExportArgs {
   std::string model;
   std::string output;
   int modes = 10;  // of the *FREQUENCY step
+  std::string step = "frequency";  // or dynamic: the drop too
+  std::optional<double> t_end, increment;  // of the *DYNAMIC step
   std::vector<std::string> settings;  // --set KEY=VALUE
 };
 
-/// A model as a CalculiX input file with a *FREQUENCY step.
+/// A model as a CalculiX input file with a *FREQUENCY step, and with --step dynamic the drop as
+/// a *DYNAMIC step up to the first pad's stop (found by running the drop).
 int run_export_inp(const ExportArgs& args);
 
 /// 0 when the design meets its target, 3 when it does not (its files written all the same).

@@ -1,13 +1,10 @@
-// Other programs' files: `dropgrid import deck1970` (an input deck of the 1970 program as a model
-// file: io/deck1970_reader.hpp, docs/deck1970.md) and `dropgrid export inp` (a model as a
-// CalculiX input file: io/calculix_writer.hpp, docs/calculix.md).
+// `dropgrid import deck1970`: an input deck of the 1970 program as a model file
+// (io/deck1970_reader.hpp, docs/deck1970.md).
 #include <cstdio>
 #include <filesystem>
 
 #include "app/commands.hpp"
-#include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/calculix_writer.hpp"
 #include "io/deck1970_reader.hpp"
 #include "io/model_reader.hpp"
 #include "io/model_writer.hpp"
@@ -29,21 +26,6 @@ int run_import_deck1970(const ImportArgs& args) {
   std::printf("wrote %s: %zu nodes, %zu members, %zu springs, %zu masses, %zu pads (structure %d of %d, run %d of %d)\n",
               printable(args.output).c_str(), d.model.nodes.size(), d.model.members.size(), d.model.springs.size(), d.model.masses.size(),
               d.model.cushions.size(), args.structure, d.structures, args.run, d.runs);
-  return 0;
-}
-
-int run_export_inp(const ExportArgs& args) {
-  const LoadedModel loaded = read_model_file(args.model, args.settings);
-  CalculixExport e;
-  try {
-    e = calculix_inp(loaded.model, args.modes);
-  } catch (const ModelError& err) {
-    throw loaded.sources.error(err);
-  }
-  write_file_atomically(args.output, e.inp);
-  for (const std::string& n : e.notes) std::printf("note: %s\n", printable(n).c_str());
-  std::printf("wrote %s: a *FREQUENCY step of %d modes; largest shear parameter of the bricks' beams %.3g\n", printable(args.output).c_str(),
-              args.modes, e.max_shear_parameter);
   return 0;
 }
 

@@ -85,10 +85,18 @@ int main(int argc, char** argv) {
   app::ExportArgs export_args;
   CLI::App* export_cmd = cli.add_subcommand("export", "write another program's input from a model file");
   export_cmd->require_subcommand(1);
-  CLI::App* inp_cmd = export_cmd->add_subcommand("inp", "a CalculiX/Abaqus input file with a *FREQUENCY step (docs/calculix.md)");
+  CLI::App* inp_cmd = export_cmd->add_subcommand("inp", "a CalculiX/Abaqus input file with a *FREQUENCY step, or the drop as a *DYNAMIC step (docs/calculix.md)");
   inp_cmd->add_option("model", export_args.model, "model file (YAML or JSON)")->required();
   inp_cmd->add_option("-o,--out", export_args.output, "the .inp file to write")->required();
   inp_cmd->add_option("--modes", export_args.modes, "modes of the *FREQUENCY step (default 10)")->check(CLI::Range(1, 10000));
+  inp_cmd->add_option("--step", export_args.step, "frequency (default: the modes) or dynamic (the drop as a *DYNAMIC step of the "
+                                                  "pads' constant crush forces, up to the first pad's stop)")
+      ->check(CLI::IsMember({"frequency", "dynamic"}));
+  inp_cmd->add_option("--t-end", export_args.t_end, "end of the *DYNAMIC step (default: when the first pad stops, or analysis.t_end)")
+      ->check(app::kPositive);
+  inp_cmd->add_option("--increment", export_args.increment, "the *DYNAMIC step's fixed increment (default: about 1/1000 of the step, "
+                                                            "whole fractions of analysis.output_interval)")
+      ->check(app::kPositive);
   inp_cmd->add_option("--set", export_args.settings, kSetHelp)->allow_extra_args(false);
 
   app::PlotArgs plot;

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/model/drop_attitude.hpp"
 #include "core/model/member_properties.hpp"
+#include "core/model/rigid_drop.hpp"
 #include "core/number_text.hpp"
 
 namespace dropgrid {
@@ -15,6 +17,8 @@ namespace {
 constexpr double kKappa = 5.0 / 6.0;      // shear coefficient of a rectangle
 constexpr double kShearTarget = 1e-2;     // the Timoshenko parameter the sections are made for
 constexpr double kNu = 0;                 // the bricks' Poisson ratio (one brick across a section with nu > 0 bends E / (1 - nu²) too stiffly)
+constexpr double kArmStiffening = 1e4;    // rotary inertia's arms (*FREQUENCY) bend 1e-4 as much as the structure
+constexpr double kTinyMass = 1e-9;        // of the model's mass: the beams' bricks, and massless nodes off the beams in a drop
 
 // St Venant's torsion constant of a b x h rectangle over its I = b h³ / 12 (bending about the
 // b side): Roark's J = beta s t³ (s the long side, t the short, beta = 1/3 - 0.21 (t/s)
@@ -46,38 +50,89 @@ std::string element_set(char kind, int number) {
   return s;
 }
 
-}  // namespace
+// A beam's orientation as ccx's direction 1: horizontal, across the member (-cy, cx, 0), so that
+// direction 2 is +z, the depth h. Rounded so that parallel members share an element set.
+using Direction = std::pair<long, long>;
+Direction across(const Node& a, const Node& b) {
+  const double l = std::hypot(b.x - a.x, b.y - a.y);
+  return {std::lround(-(b.y - a.y) / l * 1e9), std::lround((b.x - a.x) / l * 1e9)};
+}
 
-CalculixExport calculix_inp(const Model& m, int modes) {
-  CalculixExport out;
-  const std::size_t nn = m.nodes.size();
-  int min_id = 1;
-  for (const Node& n : m.nodes) min_id = std::min(min_id, n.id);
-  const int shift = 1 - min_id;  // CalculiX numbers nodes from 1
-  if (shift > 0) out.notes.push_back("node ids shifted by " + std::to_string(shift) + ": CalculiX numbers nodes from 1");
-  int next_node = 0;
-  for (const Node& n : m.nodes) next_node = std::max(next_node, n.id + shift);
-  auto ccx = [&](int node) { return m.nodes[static_cast<std::size_t>(node)].id + shift; };
+// The deck as it is built: its node and element numbers, and the cards of each part.
+class Deck {
+ public:
+  Deck(const Model& m, CalculixExport& out) : m_(m) {
+    int min_id = 1;
+    for (const Node& n : m.nodes) min_id = std::min(min_id, n.id);
+    shift_ = 1 - min_id;  // CalculiX numbers nodes from 1
+    if (shift_ > 0) out.notes.push_back("node ids shifted by " + std::to_string(shift_) + ": CalculiX numbers nodes from 1");
+    for (const Node& n : m.nodes) next_node_ = std::max(next_node_, n.id + shift_);
+    on_beam_.assign(m.nodes.size(), 0);
+    for (const Member& mem : m.members) on_beam_[static_cast<std::size_t>(mem.a)] = on_beam_[static_cast<std::size_t>(mem.b)] = 1;
+    nodes << "*NODE,NSET=Nall\n";
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) nodes << ccx(static_cast<int>(i)) << "," << num(m.nodes[i].x) << "," << num(m.nodes[i].y) << ",0\n";
+  }
 
-  // A line model (every node at one y): torsion may be absent, its rx held.
-  double y_min = 1e300, y_max = -1e300, extent = 0;
-  for (const Node& n : m.nodes) y_min = std::min(y_min, n.y), y_max = std::max(y_max, n.y), extent = std::max({extent, std::abs(n.x), std::abs(n.y)});
-  const bool on_x_line = y_max - y_min <= 1e-12 * std::max(extent, 1.0);
+  int ccx(int node) const { return m_.nodes[static_cast<std::size_t>(node)].id + shift_; }
+  bool on_beam(int node) const { return on_beam_[static_cast<std::size_t>(node)] != 0; }
+  int element() { return ++next_element_; }
 
-  for (std::size_t i = 0; i < m.members.size(); ++i)
-    if (m.members[i].ends >= 0) {
-      const MemberEnds& e = m.ends_of(m.members[i]);
-      const bool plain = !e.a.bending && !e.a.torsion && !e.b.bending && !e.b.torsion && e.a.offset == 0 && e.b.offset == 0;
-      if (!plain)
-        throw ModelError("members[" + std::to_string(i) + "]", "releases, joints and rigid end zones have no CalculiX beam counterpart; "
-                         "the export takes members rigidly joined at their nodes");
+  int add_node(double x, double y, double z = 0) {
+    const int n = ++next_node_;
+    nodes << n << "," << num(x) << "," << num(y) << "," << num(z) << "\n";
+    return n;
+  }
+
+  // A node at (x, y, z) whose w an equation ties to that of ccx node `to`.
+  int tied(int to, double x, double y, double z = 0) {
+    const int h = add_node(x, y, z);
+    equations << "*EQUATION\n2\n" << h << ",3,1.," << to << ",3,-1.\n";
+    return h;
+  }
+
+  // The ccx node that carries mass, springs and forces for the w of model node `node`: the node
+  // itself off the beams; on a beam a tied node at its place (ccx makes a beam node that carries
+  // a mass or spring element a knot, whose translations cannot then be held).
+  int w_of(int node) {
+    if (!on_beam(node)) return ccx(node);
+    auto [it, added] = helper_of_.emplace(node, 0);
+    const Node& n = m_.nodes[static_cast<std::size_t>(node)];
+    if (added) it->second = tied(ccx(node), n.x, n.y);
+    return it->second;
+  }
+
+  void point_mass(int ccx_node, double value) {
+    masses_of_[value].push_back(ccx_node);
+    mass_points.emplace_back(ccx_node, value);
+  }
+
+  // MASS element sets, one per value (each is a material to ccx).
+  void write_masses() {
+    int set = 0;
+    for (const auto& [value, list] : masses_of_) {
+      const std::string elset = element_set('M', ++set);
+      elements << "*ELEMENT,TYPE=MASS,ELSET=" << elset << "\n";
+      for (int node : list) elements << element() << "," << node << "\n";
+      props << "*MASS,ELSET=" << elset << "\n" << num(value) << "\n";
     }
+  }
 
-  // The equivalent rectangle of every section its members use.
+  std::ostringstream nodes, elements, props, equations;
+  std::vector<std::pair<int, double>> mass_points;  // (ccx node, mass) of every MASS element
+
+ private:
+  const Model& m_;
+  int shift_ = 0, next_node_ = 0, next_element_ = 0;
+  std::vector<char> on_beam_;
+  std::map<int, int> helper_of_;  // model node index -> its tied node
+  std::map<double, std::vector<int>> masses_of_;
+};
+
+// The equivalent rectangle of every section the members use (docs/calculix.md).
+std::vector<Rect> equivalent_sections(const Model& m, bool on_x_line, CalculixExport& out, bool& hold_twist) {
   std::vector<double> shortest(m.sections.size(), 1e300);
   for (const Member& mem : m.members) shortest[static_cast<std::size_t>(mem.section)] = std::min(shortest[static_cast<std::size_t>(mem.section)], member_length(m, mem));
   std::vector<Rect> rect(m.sections.size());
-  bool hold_twist = false;
   for (std::size_t s = 0; s < m.sections.size(); ++s) {
     if (shortest[s] >= 1e300) continue;
     const Section& sec = m.sections[s];
@@ -115,6 +170,56 @@ CalculixExport calculix_inp(const Model& m, int modes) {
     out.notes.push_back(key + ": rectangle b = " + short_number(r.b, 6) + ", h = " + short_number(r.h, 6) + ", E = " + short_number(r.E, 6) +
                         ", nu = " + short_number(r.nu, 4) + (r.torsion ? " (EI and GJ as the model's)" : " (EI as the model's, its twist held)"));
   }
+  return rect;
+}
+
+}  // namespace
+
+void check_calculix_drop(const Model& m) {
+  if (m.cushions.empty()) return;
+  if (!(m.drop.velocity < 0))
+    throw ModelError("drop", "a `report` pad acts only on a node moving down at contact: the *DYNAMIC step of constant pad forces needs a drop");
+  if (m.drop.rate_rx != 0 || m.drop.rate_ry != 0)
+    throw ModelError("drop.rates", "the export gives every node the drop's vertical velocity; a structure turning at impact is not exported");
+  const DropAttitude attitude(m);
+  for (std::size_t p = 0; p < m.cushions.size(); ++p) {
+    const Cushion& c = m.cushions[p];
+    const std::string key = "cushions[" + std::to_string(p) + "]";
+    if (c.law.value_or(m.analysis.cushion_law) != CushionLaw::report)
+      throw ModelError(c.law ? key + ".law" : std::string("analysis.cushion_law"),
+                       "law elastic_plastic: its force is not constant while the pad crushes; the *DYNAMIC step exports law `report` only");
+    if (c.material >= 0 && !m.cushion_materials[static_cast<std::size_t>(c.material)].curve.empty())
+      throw ModelError(key, "its crush force follows the material's curve; the *DYNAMIC step exports constant crush forces only");
+    if (!(pad_plateau_force(m, c) > 0)) throw ModelError(key, "no crush force to export");
+    if (attitude.pad_gap(static_cast<int>(p)) != 0)
+      throw ModelError(m.drop.attitude_given ? std::string("drop.attitude") : key + ".gap",
+                       "the pad touches the ground after impact (gap " + short_number(attitude.pad_gap(static_cast<int>(p)), 6) +
+                           "); the *DYNAMIC step of constant pad forces needs every pad in contact at t = 0");
+  }
+}
+
+CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
+  if (options.drop) check_calculix_drop(m);
+  CalculixExport out;
+  const std::size_t nn = m.nodes.size();
+  Deck deck(m, out);
+
+  // A line model (every node at one y): torsion may be absent, its rx held.
+  double y_min = 1e300, y_max = -1e300, extent = 0;
+  for (const Node& n : m.nodes) y_min = std::min(y_min, n.y), y_max = std::max(y_max, n.y), extent = std::max({extent, std::abs(n.x), std::abs(n.y)});
+  const bool on_x_line = y_max - y_min <= 1e-12 * std::max(extent, 1.0);
+
+  for (std::size_t i = 0; i < m.members.size(); ++i)
+    if (m.members[i].ends >= 0) {
+      const MemberEnds& e = m.ends_of(m.members[i]);
+      const bool plain = !e.a.bending && !e.a.torsion && !e.b.bending && !e.b.torsion && e.a.offset == 0 && e.b.offset == 0;
+      if (!plain)
+        throw ModelError("members[" + std::to_string(i) + "]", "releases, joints and rigid end zones have no CalculiX beam counterpart; "
+                         "the export takes members rigidly joined at their nodes");
+    }
+
+  bool hold_twist = false;
+  const std::vector<Rect> rect = equivalent_sections(m, on_x_line, out, hold_twist);
   for (const Member& mem : m.members) {
     const Rect& r = rect[static_cast<std::size_t>(mem.section)];
     const double l = member_length(m, mem);
@@ -130,88 +235,76 @@ CalculixExport calculix_inp(const Model& m, int modes) {
   }
   for (const Member& mem : m.members)
     if (const double mm = member_mass(m, mem); mm > 0) mass[static_cast<std::size_t>(mem.a)] += 0.5 * mm, mass[static_cast<std::size_t>(mem.b)] += 0.5 * mm;
-
-  std::ostringstream nodes, elements, props, equations;
-  nodes << "*NODE,NSET=Nall\n";
-  for (std::size_t i = 0; i < nn; ++i) nodes << ccx(static_cast<int>(i)) << "," << num(m.nodes[i].x) << "," << num(m.nodes[i].y) << ",0\n";
-  int next_element = 0;
-  // Beams: a B32R per member, its middle node added; one element set per section and direction.
-  std::map<std::pair<int, std::pair<long, long>>, std::vector<std::string>> beams;
-  std::vector<char> on_beam(nn, 0);
-  for (const Member& mem : m.members) {
-    const Node &a = m.nodes[static_cast<std::size_t>(mem.a)], &b = m.nodes[static_cast<std::size_t>(mem.b)];
-    const double l = member_length(m, mem), cx = (b.x - a.x) / l, cy = (b.y - a.y) / l;
-    const int mid = ++next_node;
-    nodes << mid << "," << num(0.5 * (a.x + b.x)) << "," << num(0.5 * (a.y + b.y)) << ",0\n";
-    // Direction 1 horizontal, across the member (-cy, cx, 0): direction 2 is then +z, the depth h.
-    const auto dir = std::pair{std::lround(-cy * 1e9), std::lround(cx * 1e9)};
-    beams[{mem.section, dir}].push_back(std::to_string(++next_element) + "," + std::to_string(ccx(mem.a)) + "," + std::to_string(mid) + "," +
-                                        std::to_string(ccx(mem.b)));
-    on_beam[static_cast<std::size_t>(mem.a)] = on_beam[static_cast<std::size_t>(mem.b)] = 1;
-  }
-  int set = 0;
-  for (const auto& [k, list] : beams) {
-    const std::string elset = element_set('B', ++set);
-    elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n";
-    for (const std::string& e : list) elements << e << "\n";
-    const Rect& r = rect[static_cast<std::size_t>(k.first)];
-    props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=S" << k.first + 1 << ",SECTION=RECT\n"
-          << num(r.b) << "," << num(r.h) << "\n" << num(k.second.first * 1e-9) << "," << num(k.second.second * 1e-9) << ",0\n";
-  }
   double total_mass = 0, volume = 0;
   for (double x : mass) total_mass += x;
   for (const Member& mem : m.members) {
     const Rect& r = rect[static_cast<std::size_t>(mem.section)];
     volume += r.b * r.h * member_length(m, mem);
   }
-  for (std::size_t s = 0; s < m.sections.size(); ++s) {
-    if (shortest[s] >= 1e300) continue;
-    // The beams' own mass is the lumped masses' (dropgrid's): their bricks get a density that
-    // makes them weigh 1e-9 of the model.
-    props << "*MATERIAL,NAME=S" << s + 1 << "\n*ELASTIC\n" << num(rect[s].E) << "," << num(rect[s].nu) << "\n*DENSITY\n"
-          << num(1e-9 * std::max(total_mass, 1e-300) / std::max(volume, 1e-300)) << "\n";
+  // The beams' own mass is the lumped masses' (dropgrid's): their bricks get a density that
+  // makes them weigh 1e-9 of the model.
+  const double density = kTinyMass * std::max(total_mass, 1e-300) / std::max(volume, 1e-300);
+
+  // Beams: a B32R per member, its middle node added; one element set per section and direction.
+  std::map<std::pair<int, Direction>, std::vector<std::string>> beams;
+  for (const Member& mem : m.members) {
+    const Node &a = m.nodes[static_cast<std::size_t>(mem.a)], &b = m.nodes[static_cast<std::size_t>(mem.b)];
+    const int mid = deck.add_node(0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+    const auto key = std::pair{mem.section, across(a, b)};
+    beams[key].push_back(std::to_string(deck.element()) + "," + std::to_string(deck.ccx(mem.a)) + "," + std::to_string(mid) + "," +
+                         std::to_string(deck.ccx(mem.b)));
   }
-  // Point masses and springs in one element set per value (each set is a material to ccx).
-  std::map<double, std::vector<int>> masses_of, springs_of;  // value -> nodes; k -> spring indices
-  // A node of a beam takes no mass or spring element itself (ccx then makes it a knot, whose
-  // translations cannot be held): those go on a node at its place whose w an equation ties to it.
-  auto helper = [&](int ccx_id, double x, double y) {
-    const int h = ++next_node;
-    nodes << h << "," << num(x) << "," << num(y) << ",0\n";
-    equations << "*EQUATION\n2\n" << h << ",3,1.," << ccx_id << ",3,-1.\n";
-    return h;
+  int set = 0;
+  auto beam_section = [&](const std::string& elset, const Rect& r, const std::string& material, Direction d) {
+    deck.props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=" << material << ",SECTION=RECT\n"
+               << num(r.b) << "," << num(r.h) << "\n" << num(d.first * 1e-9) << "," << num(d.second * 1e-9) << ",0\n";
   };
-  std::map<int, int> helper_of;  // model node index -> its helper's ccx id
-  auto w_of = [&](int node) {
-    if (!on_beam[static_cast<std::size_t>(node)]) return ccx(node);
-    auto [it, added] = helper_of.emplace(node, 0);
-    if (added) it->second = helper(ccx(node), m.nodes[static_cast<std::size_t>(node)].x, m.nodes[static_cast<std::size_t>(node)].y);
-    return it->second;
-  };
-  // Rotary inertia: point masses on stiff arms from the node (m/2 at +-d along x with
-  // d² = Iy / m; with Ix too, m/4 at +-dx and +-dy, dx² = 2 Iy / m).
+  for (const auto& [k, list] : beams) {
+    const std::string elset = element_set('B', ++set);
+    deck.elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n";
+    for (const std::string& e : list) deck.elements << e << "\n";
+    beam_section(elset, rect[static_cast<std::size_t>(k.first)], element_set('S', k.first + 1), k.second);
+  }
+  for (std::size_t s = 0; s < m.sections.size(); ++s)
+    if (rect[s].E > 0)
+      deck.props << "*MATERIAL,NAME=S" << s + 1 << "\n*ELASTIC\n" << num(rect[s].E) << "," << num(rect[s].nu) << "\n*DENSITY\n" << num(density) << "\n";
+
+  // Rotary inertia: point masses around the node (m/2 at +-d along x with d² = Iy / m; with Ix
+  // too, m/4 at +-dx and +-dy, dx² = 2 Iy / m) that move as on rigid arms, w = w_node - dx ry +
+  // dy rx. How ccx is told so depends on the step, from what was measured on M37:
+  //  - in a drop, an equation ties the mass's w to the node's w and rotation. ccx takes a beam
+  //    node's rotation there linearly. (Stiff arms of other beams make a knot, a nonlinear rigid
+  //    body, at the node: that drop diverged at 8.5 ms for every increment below 1.5e-5 s.)
+  //  - in a *FREQUENCY step that equation does not reach the beam's rotation (the rotary
+  //    inertia is lost: 131 Hz came out 304), so the masses sit on arms: thin square bars 1e4
+  //    times as stiff as the stiffest member.
   double stiffest = 0;
   for (const Section& sec : m.sections) stiffest = std::max(stiffest, sec.EI);
   std::ostringstream arms[2];  // along x, along y
   double arm_side = 0;         // the arms' square section: 5 % of the shortest arm
-  auto point_mass = [&](int node, double value) { masses_of[value].push_back(node); };
   for (std::size_t i = 0; i < nn; ++i) {
     if (ix[i] == 0 && iy[i] == 0) {
-      if (mass[i] > 0) point_mass(w_of(static_cast<int>(i)), mass[i]);
+      if (mass[i] > 0) deck.point_mass(deck.w_of(static_cast<int>(i)), mass[i]);
       continue;
     }
+    const std::string key = "nodes." + std::to_string(m.nodes[i].id);
     if (!(mass[i] > 0))
-      throw ModelError("nodes." + std::to_string(m.nodes[i].id), "rotary inertia without mass: CalculiX 2.20 has none, and the export "
-                       "represents it by point masses around the node");
-    if (!on_beam[i]) throw ModelError("nodes." + std::to_string(m.nodes[i].id), "rotary inertia on a node no member holds");
+      throw ModelError(key, "rotary inertia without mass: CalculiX 2.20 has none, and the export represents it by point masses around the node");
+    if (!deck.on_beam(static_cast<int>(i))) throw ModelError(key, "rotary inertia on a node no member holds");
     const int parts = (ix[i] > 0) + (iy[i] > 0);
     const double share = mass[i] / (2 * parts);
+    const Node& n = m.nodes[i];
+    const int node = deck.ccx(static_cast<int>(i));
     auto satellite = [&](double dx, double dy) {
-      const Node& n = m.nodes[i];
-      const int mid = ++next_node, p = ++next_node;
-      nodes << mid << "," << num(n.x + 0.5 * dx) << "," << num(n.y + 0.5 * dy) << ",0\n" << p << "," << num(n.x + dx) << "," << num(n.y + dy) << ",0\n";
-      arms[dy != 0] << ++next_element << "," << ccx(static_cast<int>(i)) << "," << mid << "," << p << "\n";
-      point_mass(helper(p, n.x + dx, n.y + dy), share);
+      if (options.drop) {
+        const int p = deck.add_node(n.x + dx, n.y + dy);
+        deck.equations << "*EQUATION\n3\n" << p << ",3,1.," << node << ",3,-1.," << node << (dx != 0 ? ",5," + num(dx) : ",4," + num(-dy)) << "\n";
+        deck.point_mass(p, share);
+        return;
+      }
+      const int mid = deck.add_node(n.x + 0.5 * dx, n.y + 0.5 * dy), p = deck.add_node(n.x + dx, n.y + dy);
+      arms[dy != 0] << deck.element() << "," << node << "," << mid << "," << p << "\n";
+      deck.point_mass(deck.tied(p, n.x + dx, n.y + dy), share);
       const double side = 0.05 * std::hypot(dx, dy);
       arm_side = arm_side == 0 ? side : std::min(arm_side, side);
     };
@@ -225,52 +318,109 @@ CalculixExport calculix_inp(const Model& m, int modes) {
       satellite(0, d);
       satellite(0, -d);
     }
-    out.notes.push_back("node " + std::to_string(m.nodes[i].id) + ": its rotary inertia as point masses on stiff arms around it");
+    out.notes.push_back("node " + std::to_string(n.id) + ": its rotary inertia as point masses around it, " +
+                        (options.drop ? "tied to its rotation" : "on stiff arms"));
   }
   for (int k = 0; k < 2; ++k) {
     if (arms[k].str().empty()) continue;
     const std::string elset = element_set('A', k + 1);
-    elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n" << arms[k].str();
-    // 10⁴ times the stiffest member's EI: the arms bend 1e-4 as much as the structure does.
-    const double e_arm = 1e4 * stiffest / (std::pow(arm_side, 4) / 12);
-    props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=ARM,SECTION=RECT\n" << num(arm_side) << "," << num(arm_side) << "\n"
-          << (k == 0 ? "0,1,0" : "-1,0,0") << "\n";
+    deck.elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n" << arms[k].str();
+    Rect square;
+    square.b = square.h = arm_side;
+    beam_section(elset, square, "ARM", k == 0 ? Direction{0, 1000000000} : Direction{-1000000000, 0});
     if (k == 0 || arms[0].str().empty())
-      props << "*MATERIAL,NAME=ARM\n*ELASTIC\n" << num(e_arm) << ",0.\n*DENSITY\n" << num(1e-20) << "\n";
+      deck.props << "*MATERIAL,NAME=ARM\n*ELASTIC\n" << num(kArmStiffening * stiffest / (std::pow(arm_side, 4) / 12)) << ",0.\n*DENSITY\n"
+                 << num(density) << "\n";
   }
-  int mass_set = 0, spring_set = 0;
-  for (const auto& [value, list] : masses_of) {
-    const std::string elset = element_set('M', ++mass_set);
-    elements << "*ELEMENT,TYPE=MASS,ELSET=" << elset << "\n";
-    for (int node : list) elements << ++next_element << "," << node << "\n";
-    props << "*MASS,ELSET=" << elset << "\n" << num(value) << "\n";
-  }
-  // Springs: vertical, between the w of their nodes.
+  // In a drop every w must carry some mass (ccx starts from the accelerations M a = f): a node
+  // off the beams without mass (on springs only) gets 1e-9 of the model's.
+  if (options.drop)
+    for (std::size_t i = 0; i < nn; ++i)
+      if (!deck.on_beam(static_cast<int>(i)) && !(mass[i] > 0)) deck.point_mass(deck.ccx(static_cast<int>(i)), kTinyMass * total_mass);
+  deck.write_masses();
+
+  // Springs: vertical, between the w of their nodes; one element set per stiffness (to ccx each
+  // *SPRING is a material).
+  std::map<double, std::vector<int>> springs_of;
   for (std::size_t i = 0; i < m.springs.size(); ++i) springs_of[m.springs[i].k].push_back(static_cast<int>(i));
+  int spring_set = 0;
   for (const auto& [k, list] : springs_of) {
     const std::string elset = element_set('K', ++spring_set);
-    elements << "*ELEMENT,TYPE=SPRING2,ELSET=" << elset << "\n";
-    for (int i : list) elements << ++next_element << "," << w_of(m.springs[static_cast<std::size_t>(i)].a) << "," << w_of(m.springs[static_cast<std::size_t>(i)].b) << "\n";
-    props << "*SPRING,ELSET=" << elset << "\n3,3\n" << num(k) << "\n";
+    deck.elements << "*ELEMENT,TYPE=SPRING2,ELSET=" << elset << "\n";
+    for (int i : list) {
+      const Spring& s = m.springs[static_cast<std::size_t>(i)];
+      deck.elements << deck.element() << "," << deck.w_of(s.a) << "," << deck.w_of(s.b) << "\n";
+    }
+    deck.props << "*SPRING,ELSET=" << elset << "\n3,3\n" << num(k) << "\n";
   }
-  if (!m.dampers.empty()) out.notes.push_back(std::to_string(m.dampers.size()) + " dashpot(s) left out: a *FREQUENCY step has no damping");
-  if (m.damping.alpha != 0 || m.damping.beta != 0) out.notes.push_back("Rayleigh damping left out: a *FREQUENCY step has no damping");
-  if (!m.cushions.empty() || !m.loads.empty()) out.notes.push_back("pads, loads and the drop are not part of a *FREQUENCY step");
+  // Dashpots (in a drop): a DASHPOTA acts along the line of its nodes, so its second node is a
+  // node one length unit below the first, tied to the w of the dashpot's second node.
+  if (options.drop && !m.dampers.empty()) {
+    std::map<double, std::vector<int>> dampers_of;
+    for (std::size_t i = 0; i < m.dampers.size(); ++i) dampers_of[m.dampers[i].c].push_back(static_cast<int>(i));
+    int damper_set = 0;
+    for (const auto& [c, list] : dampers_of) {
+      const std::string elset = element_set('D', ++damper_set);
+      deck.elements << "*ELEMENT,TYPE=DASHPOTA,ELSET=" << elset << "\n";
+      for (int i : list) {
+        const Damper& d = m.dampers[static_cast<std::size_t>(i)];
+        const Node& a = m.nodes[static_cast<std::size_t>(d.a)];
+        deck.elements << deck.element() << "," << deck.w_of(d.a) << "," << deck.tied(deck.w_of(d.b), a.x, a.y, -1) << "\n";
+      }
+      deck.props << "*DASHPOT,ELSET=" << elset << "\n\n" << num(c) << "\n";
+    }
+  } else if (!m.dampers.empty()) {
+    out.notes.push_back(std::to_string(m.dampers.size()) + " dashpot(s) left out: a *FREQUENCY step has no damping");
+  }
+  const bool rayleigh = m.damping.alpha != 0 || m.damping.beta != 0;
+  if (rayleigh && options.drop)
+    deck.props << "*DAMPING,ALPHA=" << num(m.damping.alpha) << ",BETA=" << num(m.damping.beta) << "\n";
+  else if (rayleigh)
+    out.notes.push_back("Rayleigh damping left out: a *FREQUENCY step has no damping");
+  if (!options.drop && (!m.cushions.empty() || !m.loads.empty())) out.notes.push_back("pads, loads and the drop are not part of a *FREQUENCY step");
 
   std::ostringstream f;
   f << "** " << (m.name.empty() ? "dropgrid model" : m.name) << ": written by dropgrid export inp (docs/calculix.md)\n*HEADING\n"
     << (m.name.empty() ? "dropgrid model" : m.name) << "\n"
-    << nodes.str() << elements.str();
+    << deck.nodes.str() << deck.elements.str();
   f << "*NSET,NSET=Nbeam\n";
   int count = 0;
   for (std::size_t i = 0; i < nn; ++i)
-    if (on_beam[i]) f << ccx(static_cast<int>(i)) << "\n", ++count;
-  f << equations.str();
+    if (deck.on_beam(static_cast<int>(i))) f << deck.ccx(static_cast<int>(i)) << "\n", ++count;
+  f << deck.equations.str();
   // The grid model's motion is out of plane: x, y and the rotation about z held everywhere.
   f << "*BOUNDARY\nNall,1,2\n";
   if (count > 0) f << "Nbeam,6,6\n" << (hold_twist ? "Nbeam,4,4\n" : "");
-  f << props.str();
-  f << "*STEP\n*FREQUENCY\n" << modes << "\n*END STEP\n";
+  f << deck.props.str();
+  if (options.drop) f << "*INITIAL CONDITIONS,TYPE=VELOCITY\nNall,3," << num(m.drop.velocity) << "\n";
+  // One step: ccx refuses a nonlinear step (the *DYNAMIC one where the beams make knots) after a
+  // *FREQUENCY step that did not ask for energy output.
+  if (!options.drop) f << "*STEP\n*FREQUENCY\n" << options.modes << "\n*END STEP\n";
+
+  if (options.drop) {
+    const CalculixDrop& drop = *options.drop;
+    // Constant forces: the pads' crush forces, the weights of the mass points, the loads.
+    std::map<int, double> force;  // ccx node -> force along z
+    for (const Cushion& c : m.cushions) force[deck.ccx(c.node)] += pad_plateau_force(m, c);
+    const double g = model_gravity(m);
+    for (const auto& [node, value] : deck.mass_points) force[node] -= value * g;
+    for (const Load& l : m.loads) force[deck.ccx(l.node)] += l.force;
+    const long increments = std::lround(std::ceil(drop.t_end / drop.increment * (1 - 1e-12)));
+    f << "*NSET,NSET=Nout\n";
+    std::vector<int> printed = m.output_nodes;
+    for (const Cushion& c : m.cushions)
+      if (std::find(printed.begin(), printed.end(), c.node) == printed.end()) printed.push_back(c.node);
+    for (int n : printed) f << deck.ccx(n) << "\n";
+    // ALPHA = 0: the trapezoidal rule, without the numerical damping of ccx's default -0.05
+    // (dropgrid's integrators have none).
+    f << "*STEP,INC=" << increments + 10 << "\n*DYNAMIC,DIRECT,ALPHA=0.\n" << num(drop.increment) << "," << num(drop.t_end) << "\n*CLOAD\n";
+    for (const auto& [node, value] : force)
+      if (value != 0) f << node << ",3," << num(value) << "\n";
+    f << "*NODE PRINT,NSET=Nout,FREQUENCY=" << drop.print_every << "\nU\n*NODE FILE\nU\n*END STEP\n";
+    out.notes.push_back("*DYNAMIC step: " + std::to_string(increments) + " increments of " + short_number(drop.increment, 6) + " s to t = " +
+                        short_number(drop.t_end, 6) + " s, every pad at its constant crush force, from every node at " +
+                        short_number(m.drop.velocity, 6) + " (ALPHA = 0, the trapezoidal rule)");
+  }
   out.inp = f.str();
   return out;
 }

@@ -1,6 +1,7 @@
 // A dropgrid model as a CalculiX (Abaqus-style) input file, for cross-checks with `ccx`
-// (Debian's calculix-ccx 2.20): the structure and a *FREQUENCY step. The mapping, each
-// equivalent section and what cannot be exported are in docs/calculix.md.
+// (Debian's calculix-ccx 2.20): the structure and a *FREQUENCY step, or the drop as a *DYNAMIC
+// step. The mapping, each equivalent section and what cannot be exported are in
+// docs/calculix.md.
 //
 // CalculiX's beams in dynamics (B32R) are expanded into 20-node bricks of a rectangular section
 // b x h: the bending stiffness EI is matched exactly (I = b h³ / 12, Poisson ratio 0); the
@@ -10,6 +11,7 @@
 // across a section twists more stiffly than St Venant's rectangle (tests/calculix measures it).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,15 +19,33 @@
 
 namespace dropgrid {
 
+/// The drop as a *DYNAMIC step: from impact, every pad pushing with its constant crush force,
+/// which holds until the first pad stops (the caller finds when: app/export_command.cpp).
+struct CalculixDrop {
+  double t_end = 0;      // s, the step's length
+  double increment = 0;  // s, its fixed increment (ccx's *DYNAMIC,DIRECT)
+  int print_every = 1;   // *NODE PRINT every this many increments
+};
+
+struct CalculixOptions {
+  int modes = 10;                      // of the *FREQUENCY step
+  std::optional<CalculixDrop> drop;    // the *DYNAMIC step of the drop instead
+};
+
 struct CalculixExport {
   std::string inp;
   double max_shear_parameter = 0;  // the largest phi of the members
   std::vector<std::string> notes;  // what the export decided or left out, one line each
 };
 
-/// The input file with a *FREQUENCY step of `modes` modes. Throws ModelError naming the key of
-/// what CalculiX cannot express (member ends, a section whose torsion a rectangle cannot
-/// carry, rotary inertia on a node without mass).
-CalculixExport calculix_inp(const Model& model, int modes);
+/// Throws ModelError naming the key of what a *DYNAMIC step of constant pad forces cannot
+/// express: a pad law other than `report`, a pad without a plateau force, a pad not in contact
+/// at impact (a gap, a tilt), turning at impact (drop.rates), pads without a drop.
+void check_calculix_drop(const Model& model);
+
+/// The input file. Throws ModelError naming the key of what CalculiX cannot express (member
+/// ends, a section whose torsion a rectangle cannot carry, rotary inertia on a node without
+/// mass), and with a drop what check_calculix_drop refuses.
+CalculixExport calculix_inp(const Model& model, const CalculixOptions& options);
 
 }  // namespace dropgrid
