@@ -58,12 +58,12 @@ int run_export_inp(const ExportArgs& args) {
       } else if (model.cushions.empty()) {
         drop.t_end = model.analysis.t_end;
         why = "analysis.t_end: the model has no pads";
-      } else if (const std::optional<double> stop = first_stop(model)) {
-        drop.t_end = *stop;
-        why = "the first pad's stop in the drop run by dropgrid";
       } else {
-        drop.t_end = model.analysis.t_end;
-        why = "analysis.t_end: no pad stops before it";
+        std::printf("running the drop to find when the first pad stops\n");
+        std::fflush(stdout);
+        const std::optional<double> stop = first_stop(model);
+        drop.t_end = stop.value_or(model.analysis.t_end);
+        why = stop ? "the first pad's stop in the drop run by dropgrid" : "analysis.t_end: no pad stops before it";
       }
       // Increments that divide the output interval, so that every print is an output time of
       // `dropgrid run`.

@@ -420,6 +420,9 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     out.notes.push_back("*DYNAMIC step: " + std::to_string(increments) + " increments of " + short_number(drop.increment, 6) + " s to t = " +
                         short_number(drop.t_end, 6) + " s, every pad at its constant crush force, from every node at " +
                         short_number(m.drop.velocity, 6) + " (ALPHA = 0, the trapezoidal rule)");
+    const RigidDrop rigid = rigid_drop(m);
+    out.notes.push_back("as one rigid body the structure decelerates at " + short_number(rigid.deceleration_g, 10) + " g (g = " +
+                        short_number(g, 10) + ")" + (rigid.stops ? ", at rest at t = " + short_number(rigid.stop_time, 6) + " s" : ""));
   }
   out.inp = f.str();
   return out;

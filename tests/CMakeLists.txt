@@ -16,6 +16,7 @@ dropgrid_add_test(test_frames test_frames.cpp)
 dropgrid_add_test(test_attitude test_attitude.cpp)
 dropgrid_add_test(test_design test_design.cpp)
 dropgrid_add_test(test_deck1970 test_deck1970.cpp)
+dropgrid_add_test(test_calculix_writer test_calculix_writer.cpp)
 dropgrid_add_test(test_sweep_plan test_sweep_plan.cpp)
 dropgrid_add_test(test_assembly test_assembly.cpp)
 dropgrid_add_test(test_condensation test_condensation.cpp)
@@ -220,11 +221,16 @@ if(DROPGRID_CCX)
   add_test(NAME calculix.frequencies
            COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calculix/check_calculix.py $<TARGET_FILE:dropgrid> ${DROPGRID_CCX}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calculix)
+  add_test(NAME calculix.drop
+           COMMAND ${DROPGRID_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calculix/check_calculix_drop.py $<TARGET_FILE:dropgrid> ${DROPGRID_CCX}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calculix_drop)
 else()
-  add_test(NAME calculix.frequencies COMMAND ${CMAKE_COMMAND} -E echo "ccx (Debian's calculix-ccx) not found: the CalculiX cross-check is skipped")
-  set_tests_properties(calculix.frequencies PROPERTIES SKIP_REGULAR_EXPRESSION "is skipped")
+  foreach(name calculix.frequencies calculix.drop)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "ccx (Debian's calculix-ccx) not found: the CalculiX cross-check is skipped")
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "is skipped")
+  endforeach()
 endif()
-set_tests_properties(calculix.frequencies PROPERTIES LABELS results)
+set_tests_properties(calculix.frequencies calculix.drop PROPERTIES LABELS results)
 add_test(NAME results.run_m37_rotations
          COMMAND dropgrid run ${PROJECT_SOURCE_DIR}/examples/m37/m37.yaml --out ${results_dir}/m37_rotations -q
                  --set output.rotations=true)
