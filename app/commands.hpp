@@ -77,6 +77,7 @@ struct ExportArgs {
   std::string output;
   int modes = 10;  // of the *FREQUENCY step
   std::string step = "frequency";  // or dynamic: the drop too
+  std::string sections = "equivalent";  // every section as the rectangle of its EI and GJ; or native: shapes as ccx's own
   std::optional<double> t_end, increment;  // of the *DYNAMIC step
   std::vector<std::string> settings;  // --set KEY=VALUE
 };

@@ -46,6 +46,7 @@ int run_export_inp(const ExportArgs& args) {
   const Model& model = loaded.model;
   CalculixOptions options;
   options.modes = args.modes;
+  options.native_shapes = args.sections == "native";
   CalculixExport e;
   try {
     if (args.step == "dynamic") {

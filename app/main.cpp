@@ -89,6 +89,10 @@ int main(int argc, char** argv) {
   inp_cmd->add_option("model", export_args.model, "model file (YAML or JSON)")->required();
   inp_cmd->add_option("-o,--out", export_args.output, "the .inp file to write")->required();
   inp_cmd->add_option("--modes", export_args.modes, "modes of the *FREQUENCY step (default 10)")->check(CLI::Range(1, 10000));
+  inp_cmd->add_option("--sections", export_args.sections, "equivalent (default: every section as the rectangle of its EI and GJ) "
+                                                          "or native (rectangle, tube and pipe shapes as CalculiX's RECT, BOX and PIPE "
+                                                          "of their material; docs/calculix.md says what that changes)")
+      ->check(CLI::IsMember({"equivalent", "native"}));
   inp_cmd->add_option("--step", export_args.step, "frequency (default: the modes) or dynamic (the drop as a *DYNAMIC step of the "
                                                   "pads' constant crush forces, up to the first pad's stop)")
       ->check(CLI::IsMember({"frequency", "dynamic"}));

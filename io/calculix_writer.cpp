@@ -29,8 +29,13 @@ double torsion_ratio(double a) {
   return 12 * beta(a) * a * a;             // J = beta h b³
 }
 
-struct Rect {
-  double b = 0, h = 0, E = 0, nu = kNu;
+// A section as exported: ccx's section type and its data line, the material, the area, and
+// phi L² (the Timoshenko parameter phi = 12 E I / (kappa G A L²) of a member of length L).
+struct ExportedSection {
+  std::string type = "RECT";
+  std::vector<double> data;  // RECT: b (direction 1), h (direction 2)
+  double E = 0, nu = kNu;
+  double area = 0, phi_l2 = 0;
   bool torsion = true;
 };
 
@@ -128,18 +133,63 @@ class Deck {
   std::map<double, std::vector<int>> masses_of_;
 };
 
-// The equivalent rectangle of every section the members use (docs/calculix.md).
-std::vector<Rect> equivalent_sections(const Model& m, bool on_x_line, CalculixExport& out, bool& hold_twist) {
+// A shape ccx has (rectangle, tube, pipe) as that section of the material, where the model's EI
+// and GJ are the shape's own; otherwise nothing.
+std::optional<ExportedSection> native_section(const Model& m, const Section& sec, const std::string& key, CalculixExport& out) {
+  if (sec.shape.empty() || !sec.shape_rigidities || sec.material < 0) return std::nullopt;
+  const Material& mat = m.materials[static_cast<std::size_t>(sec.material)];
+  const ShapeDimensions& d = sec.dims;
+  ExportedSection e;
+  e.E = mat.E;
+  e.nu = mat.G ? mat.E / (2 * *mat.G) - 1 : kNu;
+  e.area = sec.A.value_or(0);
+  double kappa = 0;
+  if (sec.shape == "rectangle") {
+    e.data = {d.width, d.height}, kappa = 5.0 / 6.0;
+  } else if (sec.shape == "tube") {
+    e.type = "BOX", e.data = {d.width, d.height, d.wall, d.wall, d.wall, d.wall};
+    kappa = 2 * (d.height - d.wall) * d.wall / e.area;  // the webs carry the shear
+  } else if (sec.shape == "pipe") {
+    e.type = "PIPE", e.data = {d.diameter / 2, d.wall}, kappa = 0.5;  // a thin ring
+  } else {
+    out.notes.push_back(key + ": CalculiX has no " + sec.shape + " section: its equivalent rectangle");
+    return std::nullopt;
+  }
+  if (!(e.nu > -1 && e.nu < 0.5)) {
+    out.notes.push_back(key + ": E / (2 G) - 1 = " + short_number(e.nu, 4) + " is no Poisson ratio: its equivalent rectangle");
+    return std::nullopt;
+  }
+  e.phi_l2 = 24 * (1 + e.nu) * sec.EI / mat.E / (kappa * e.area);
+  return e;
+}
+
+std::string section_note(const std::string& key, const ExportedSection& e, const std::string& what) {
+  std::ostringstream t;
+  t << key << ": SECTION=" << e.type << " ";
+  for (std::size_t i = 0; i < e.data.size(); ++i) t << (i ? "," : "") << short_number(e.data[i], 6);
+  t << ", E = " << short_number(e.E, 6) << ", nu = " << short_number(e.nu, 6) << " (" << what << ")";
+  return t.str();
+}
+
+// The section of every section the members use (docs/calculix.md): the equivalent rectangle of
+// the model's EI and GJ, or with `native` CalculiX's own for the shapes it has.
+std::vector<ExportedSection> exported_sections(const Model& m, bool on_x_line, bool native, CalculixExport& out, bool& hold_twist) {
   std::vector<double> shortest(m.sections.size(), 1e300);
   for (const Member& mem : m.members) shortest[static_cast<std::size_t>(mem.section)] = std::min(shortest[static_cast<std::size_t>(mem.section)], member_length(m, mem));
-  std::vector<Rect> rect(m.sections.size());
+  std::vector<ExportedSection> exported(m.sections.size());
   for (std::size_t s = 0; s < m.sections.size(); ++s) {
     if (shortest[s] >= 1e300) continue;
     const Section& sec = m.sections[s];
     const std::string key = "sections." + sec.name;
     if (!(sec.EI > 0)) throw ModelError(key, "no bending stiffness to export");
     if (shortest[s] <= 0) throw ModelError(key, "a member of zero length");
-    Rect& r = rect[s];
+    if (native)
+      if (std::optional<ExportedSection> own = native_section(m, sec, key, out)) {
+        exported[s] = *own;
+        out.notes.push_back(section_note(key, *own, "the shape's own"));
+        continue;
+      }
+    ExportedSection& r = exported[s];
     double ratio = 1;  // J_rect / I_rect
     if (sec.GJ > 0) {
       const double gj_over_ei = sec.GJ / sec.EI;
@@ -164,13 +214,14 @@ std::vector<Rect> equivalent_sections(const Model& m, bool on_x_line, CalculixEx
       hold_twist = true;
     }
     // Depth from the Timoshenko parameter wanted on the shortest member: phi = 2 (1 + nu) h² / (kappa L²).
-    r.h = shortest[s] * std::sqrt(kShearTarget * kKappa / (2 * (1 + r.nu)));
-    r.b = ratio * r.h;
-    r.E = sec.EI / (r.b * std::pow(r.h, 3) / 12);
-    out.notes.push_back(key + ": rectangle b = " + short_number(r.b, 6) + ", h = " + short_number(r.h, 6) + ", E = " + short_number(r.E, 6) +
-                        ", nu = " + short_number(r.nu, 4) + (r.torsion ? " (EI and GJ as the model's)" : " (EI as the model's, its twist held)"));
+    const double h = shortest[s] * std::sqrt(kShearTarget * kKappa / (2 * (1 + r.nu))), b = ratio * h;
+    r.data = {b, h};
+    r.E = sec.EI / (b * std::pow(h, 3) / 12);
+    r.area = b * h;
+    r.phi_l2 = 2 * (1 + r.nu) * h * h / kKappa;
+    out.notes.push_back(section_note(key, r, r.torsion ? "equivalent rectangle: EI and GJ as the model's" : "equivalent rectangle: EI as the model's, its twist held"));
   }
-  return rect;
+  return exported;
 }
 
 }  // namespace
@@ -219,11 +270,10 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     }
 
   bool hold_twist = false;
-  const std::vector<Rect> rect = equivalent_sections(m, on_x_line, out, hold_twist);
+  const std::vector<ExportedSection> sections = exported_sections(m, on_x_line, options.native_shapes, out, hold_twist);
   for (const Member& mem : m.members) {
-    const Rect& r = rect[static_cast<std::size_t>(mem.section)];
     const double l = member_length(m, mem);
-    out.max_shear_parameter = std::max(out.max_shear_parameter, 2 * (1 + r.nu) * r.h * r.h / (kKappa * l * l));
+    out.max_shear_parameter = std::max(out.max_shear_parameter, sections[static_cast<std::size_t>(mem.section)].phi_l2 / (l * l));
   }
 
   // Masses: the nodes' own and half of each member's (dropgrid lumps them so).
@@ -237,10 +287,7 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     if (const double mm = member_mass(m, mem); mm > 0) mass[static_cast<std::size_t>(mem.a)] += 0.5 * mm, mass[static_cast<std::size_t>(mem.b)] += 0.5 * mm;
   double total_mass = 0, volume = 0;
   for (double x : mass) total_mass += x;
-  for (const Member& mem : m.members) {
-    const Rect& r = rect[static_cast<std::size_t>(mem.section)];
-    volume += r.b * r.h * member_length(m, mem);
-  }
+  for (const Member& mem : m.members) volume += sections[static_cast<std::size_t>(mem.section)].area * member_length(m, mem);
   // The beams' own mass is the lumped masses' (dropgrid's): their bricks get a density that
   // makes them weigh 1e-9 of the model.
   const double density = kTinyMass * std::max(total_mass, 1e-300) / std::max(volume, 1e-300);
@@ -255,19 +302,21 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
                          std::to_string(deck.ccx(mem.b)));
   }
   int set = 0;
-  auto beam_section = [&](const std::string& elset, const Rect& r, const std::string& material, Direction d) {
-    deck.props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=" << material << ",SECTION=RECT\n"
-               << num(r.b) << "," << num(r.h) << "\n" << num(d.first * 1e-9) << "," << num(d.second * 1e-9) << ",0\n";
+  auto beam_section = [&](const std::string& elset, const ExportedSection& e, const std::string& material, Direction d) {
+    deck.props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=" << material << ",SECTION=" << e.type << "\n";
+    for (std::size_t i = 0; i < e.data.size(); ++i) deck.props << (i ? "," : "") << num(e.data[i]);
+    deck.props << "\n" << num(d.first * 1e-9) << "," << num(d.second * 1e-9) << ",0\n";
   };
   for (const auto& [k, list] : beams) {
     const std::string elset = element_set('B', ++set);
     deck.elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n";
     for (const std::string& e : list) deck.elements << e << "\n";
-    beam_section(elset, rect[static_cast<std::size_t>(k.first)], element_set('S', k.first + 1), k.second);
+    beam_section(elset, sections[static_cast<std::size_t>(k.first)], element_set('S', k.first + 1), k.second);
   }
   for (std::size_t s = 0; s < m.sections.size(); ++s)
-    if (rect[s].E > 0)
-      deck.props << "*MATERIAL,NAME=S" << s + 1 << "\n*ELASTIC\n" << num(rect[s].E) << "," << num(rect[s].nu) << "\n*DENSITY\n" << num(density) << "\n";
+    if (sections[s].E > 0)
+      deck.props << "*MATERIAL,NAME=S" << s + 1 << "\n*ELASTIC\n" << num(sections[s].E) << "," << num(sections[s].nu) << "\n*DENSITY\n" << num(density)
+                 << "\n";
 
   // Rotary inertia: point masses around the node (m/2 at +-d along x with d² = Iy / m; with Ix
   // too, m/4 at +-dx and +-dy, dx² = 2 Iy / m) that move as on rigid arms, w = w_node - dx ry +
@@ -325,8 +374,8 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     if (arms[k].str().empty()) continue;
     const std::string elset = element_set('A', k + 1);
     deck.elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n" << arms[k].str();
-    Rect square;
-    square.b = square.h = arm_side;
+    ExportedSection square;
+    square.data = {arm_side, arm_side};
     beam_section(elset, square, "ARM", k == 0 ? Direction{0, 1000000000} : Direction{-1000000000, 0});
     if (k == 0 || arms[0].str().empty())
       deck.props << "*MATERIAL,NAME=ARM\n*ELASTIC\n" << num(kArmStiffening * stiffest / (std::pow(arm_side, 4) / 12)) << ",0.\n*DENSITY\n"

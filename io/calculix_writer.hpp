@@ -29,6 +29,7 @@ struct CalculixDrop {
 
 struct CalculixOptions {
   int modes = 10;                      // of the *FREQUENCY step
+  bool native_shapes = false;          // rectangle, tube and pipe shapes as ccx's RECT, BOX and PIPE of their material
   std::optional<CalculixDrop> drop;    // the *DYNAMIC step of the drop instead
 };
 

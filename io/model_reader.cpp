@@ -133,6 +133,12 @@ class Reader {
       if (auto shape = value.get("shape")) {
         s.shape = shape->choice({"rectangle", "tube", "pipe", "channel", "ibeam"});
         shaped = shape_properties(value, s.shape);
+        ShapeDimensions& d = s.dims;
+        for (const auto& [key, slot] : {std::pair{"height", &d.height}, std::pair{"width", &d.width}, std::pair{"wall", &d.wall},
+                                        std::pair{"diameter", &d.diameter}, std::pair{"depth", &d.depth}, std::pair{"web", &d.web},
+                                        std::pair{"flange", &d.flange}})
+          if (value.has(key)) *slot = value.at(key).number();
+        s.shape_rigidities = !value.has("I") && !value.has("J");
         s.A = shaped->A, s.S = shaped->S, s.St = shaped->St;
       } else {
         for (const char* k : {"height", "width", "wall", "diameter", "depth", "web", "flange"})

@@ -36,6 +36,12 @@ struct Material {
   std::optional<double> yield{};    // yield stress: margins of safety
 };
 
+/// A shape's dimensions as given (model-format.md, "Frames as they are built"); 0 where the
+/// shape has none.
+struct ShapeDimensions {
+  double height = 0, width = 0, wall = 0, diameter = 0, depth = 0, web = 0, flange = 0;
+};
+
 /// A member cross-section: its bending and torsional rigidities, and where known its material,
 /// geometry and stress moduli.
 struct Section {
@@ -46,6 +52,8 @@ struct Section {
   std::optional<double> I{}, J{};  // as given or computed from the shape (with a material)
   std::optional<double> A{}, S{}, St{};  // area, bending modulus I / (depth / 2), torsion modulus (tau = T / St)
   std::string shape{};             // the shape the values came from ("" = given)
+  ShapeDimensions dims{};          // the shape's dimensions
+  bool shape_rigidities = false;   // EI and GJ are the shape's own (no I or J given over it)
 };
 
 /// One end of a member (model-format.md, "Frames as they are built"): the rotational stiffness

@@ -58,11 +58,14 @@ def g(v):
     return t if any(c in t for c in ".e") else t + "."
 
 
-def calibrated_gj(name, b, h, e, nu):
-    """The torsional stiffness of one exported section as ccx's bricks have it."""
-    length, arm = 100 * max(b, h), 20 * max(b, h)
+def calibrated_gj(name, kind, data, e, nu):
+    """The torsional stiffness of one exported section (ccx's SECTION=kind with its data line) as
+    ccx's beams have it."""
+    size = 2 * data[0] if kind == "PIPE" else max(data[:2])  # the section's outer size
+    length, arm = 100 * size, 20 * size
     side = 0.05 * arm
-    e_arm = 1e4 * e * b * h ** 3 / 12 / (side ** 4 / 12)
+    outer = size ** 4 / 12 if kind == "PIPE" else data[0] * data[1] ** 3 / 12  # I of the section's outline
+    e_arm = 1e4 * e * outer / (side ** 4 / 12)  # arms 1e4 times as stiff in bending
     torque_force = 1.0
     deck = f"""*NODE,NSET=Nall
 1,0,0,0
@@ -85,8 +88,8 @@ def calibrated_gj(name, b, h, e, nu):
 *MATERIAL,NAME=A
 *ELASTIC
 {g(e_arm)},0.
-*BEAM SECTION,ELSET=Eb,MATERIAL=S,SECTION=RECT
-{g(b)},{g(h)}
+*BEAM SECTION,ELSET=Eb,MATERIAL=S,SECTION={kind}
+{",".join(g(v) for v in data)}
 0,1,0
 *BEAM SECTION,ELSET=Ea,MATERIAL=A,SECTION=RECT
 {g(side)},{g(side)}
@@ -123,24 +126,33 @@ def dropgrid_frequencies(model, n, settings=()):
     return json.load(open(os.path.join(out, "modes.json")))["frequencies_hz"]
 
 
-def torsion_settings(export_text):
-    """--set arguments giving each exported section with torsion the GJ that ccx's bricks have."""
+def torsion_settings(export_text, shear_moduli=None):
+    """--set arguments giving each exported section with torsion the GJ that ccx's beams have:
+    GJ itself for a section of given rigidities, J = GJ / G for one of a material (the shape
+    exported as itself, or a section named in shear_moduli with its material's G)."""
     settings = []
-    for sec, b, h, e, nu, kind in re.findall(r"note: sections\.(\S+): rectangle b = (\S+), h = (\S+), E = (\S+), nu = (\S+) \((\S+)", export_text):
-        if kind == "EI" and "GJ as the model's" in export_text.split(f"sections.{sec}:")[1].split("\n")[0]:
-            settings.append(f"sections.{sec}.GJ={calibrated_gj(sec, float(b), float(h), float(e), float(nu.rstrip(',')))!r}")
+    for sec, kind, data, e, nu, what in re.findall(r"note: sections\.(\S+): SECTION=(\S+) (\S+), E = (\S+), nu = (\S+) \(([^)]*)\)", export_text):
+        if "twist held" in what:
+            continue
+        gj = calibrated_gj(sec, kind, [float(v) for v in data.split(",")], float(e), float(nu))
+        if what == "the shape's own":
+            settings.append(f"sections.{sec}.J={gj / (float(e) / (2 * (1 + float(nu))))!r}")
+        elif shear_moduli and sec in shear_moduli:
+            settings.append(f"sections.{sec}.J={gj / shear_moduli[sec]!r}")
+        else:
+            settings.append(f"sections.{sec}.GJ={gj!r}")
     return settings
 
 
-def frequency_case(name, model, n):
-    """Checks the model's frequencies against ccx's; returns the largest relative difference
-    (with ccx's torsion)."""
+def frequency_case(name, model, n, export_args=(), check_it=True, shear_moduli=None):
+    """Checks the model's frequencies against ccx's (only prints them without check_it); returns
+    the largest relative difference (with ccx's torsion)."""
     inp = os.path.join(work, name + ".inp")
-    text = run(dropgrid, "export", "inp", model, "-o", inp, "--modes", str(n + 3))
+    text = run(dropgrid, "export", "inp", model, "-o", inp, "--modes", str(n + 3), *export_args)
     phi = float(re.search(r"largest shear parameter of the bricks' beams (\S+)", text).group(1))
     ours = dropgrid_frequencies(model, n)
     theirs = ccx_frequencies(name)
-    settings = torsion_settings(text)
+    settings = torsion_settings(text, shear_moduli)
     calibrated = dropgrid_frequencies(model, n, settings) if settings else ours
     # ccx's lowest modes, as many as dropgrid's rigid ones, are the rigid modes: they come out near
     # rather than at zero, and that eigenvalue noise of its solver (its f² there) is an absolute
@@ -158,5 +170,6 @@ def frequency_case(name, model, n):
           f"{', '.join(settings) or 'no torsion to calibrate'}")
     for i, t in pairs:
         d = calibrated[i]
-        check(abs(t * t - d * d) <= 2 * tol * d * d + noise2, f"{name}: mode {i + 1}: ccx {t} Hz, dropgrid {d} Hz (tolerance {tol}, noise {noise2})")
+        if check_it:
+            check(abs(t * t - d * d) <= 2 * tol * d * d + noise2, f"{name}: mode {i + 1}: ccx {t} Hz, dropgrid {d} Hz (tolerance {tol}, noise {noise2})")
     return worst

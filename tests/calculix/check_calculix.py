@@ -45,6 +45,34 @@ frequency_case("grid_4x3", grid, 9)
 frequency_case("m37", os.path.join(source, "examples", "m37", "m37.yaml"), 8)
 frequency_case("ladder", ladder, 12)
 
+
+def shaped_frame(path, shear_modulus):
+    """A 4 x 3 frame of the three shapes ccx has: pipes and a bar along x, tubes along y, 40 in
+    members, 20 lbf at every node."""
+    nid = lambda i, j: 4 * j + i + 1  # noqa: E731
+    text = ["name: shaped frame", "units: ips", "materials:", f"  steel: {{E: 29.0e6, G: {shear_modulus}}}", "sections:",
+            "  pipe: {material: steel, shape: pipe, diameter: 2.5, wall: 0.2}",
+            "  box: {material: steel, shape: tube, height: 3.0, width: 1.5, wall: 0.15}",
+            "  bar: {material: steel, shape: rectangle, height: 2.0, width: 1.0}", "nodes:"]
+    text += [f"  {nid(i, j)}: [{40 * i}, {40 * j}]" for j in range(3) for i in range(4)]
+    text += ["members:"]
+    text += [f"  - {{nodes: [{nid(i, j)}, {nid(i + 1, j)}], section: {'bar' if j == 1 else 'pipe'}}}" for j in range(3) for i in range(3)]
+    text += [f"  - {{nodes: [{nid(i, j)}, {nid(i, j + 1)}], section: box}}" for j in range(2) for i in range(4)]
+    text += ["masses:"] + [f"  - {{node: {n}, weight: 20.0}}" for n in range(1, 13)]
+    with open(path, "w") as f:
+        f.write("\n".join(text) + "\n")
+    return path
+
+
+# Shapes: as their equivalent rectangles (the default), and as ccx's own RECT, BOX and PIPE
+# (--sections native). ccx's own sections bend as dropgrid's members only at Poisson's ratio 0
+# (G = E / 2), which checks their dimensions and orientation; at steel's 0.29, ccx's frame is up
+# to 10 % stiffer (printed, docs/calculix.md).
+steel = shaped_frame(os.path.join(work, "shaped.yaml"), 11.2e6)
+frequency_case("shaped", steel, 10, shear_moduli=dict.fromkeys(["pipe", "box", "bar"], 11.2e6))
+frequency_case("shaped_native_nu0", shaped_frame(os.path.join(work, "shaped_nu0.yaml"), 14.5e6), 10, ["--sections", "native"])
+frequency_case("shaped_native_steel", steel, 10, ["--sections", "native"], check_it=False)
+
 # What CalculiX cannot express is one error line, and nothing is written.
 bad = os.path.join(work, "bad.inp")
 r = subprocess.run([dropgrid, "export", "inp", os.path.join(source, "examples", "truck", "truck.yaml"), "-o", bad],
