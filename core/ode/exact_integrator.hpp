@@ -51,8 +51,9 @@ class ExactIntegrator final : public Stepper {
   /// two were (seeds 1252 and 1824).
   static constexpr int kLooksPerStep = 4;
   /// Terms of the series: over a quarter of the fastest period (|lambda| s <= pi/4 from the
-  /// middle) the remainder is below (pi/4)^25 / 25! ~ 1e-28 of the motion.
-  static constexpr int kSeriesOrder = 24;
+  /// middle) the remainder is below (pi/4)^17 / 17! ~ 5e-17 of the motion, its round-off.
+  /// (24 terms, a remainder of 1e-28, cost 14 % more time on M37 for no digit.)
+  static constexpr int kSeriesOrder = 16;
 
   ExactIntegrator(PiecewiseLinearSystem& system, const IntegratorOptions& options, double t0, const Vector& y0);
 
