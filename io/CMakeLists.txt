@@ -2,7 +2,7 @@
 add_library(dropgrid_io printable.cpp text_file.cpp key_path.cpp yaml_document.cpp source_map.cpp yaml_field.cpp model_reader.cpp atomic_file.cpp run_output.cpp modes_writer.cpp results_writer.cpp vtk_series_writer.cpp
   run_folder.cpp gnuplot_chart.cpp history_plot.cpp html_report.cpp model_writer.cpp run_metadata.cpp sha256.cpp scratch_folder.cpp plan_view.cpp
   sweep_file.cpp sweep_results.cpp sweep_charts.cpp html_page.cpp design_output.cpp
-  fortran_cards.cpp deck1970_reader.cpp calculix_writer.cpp)
+  fortran_cards.cpp deck1970_reader.cpp calculix_writer.cpp calculix_sections.cpp)
 add_library(dropgrid::io ALIAS dropgrid_io)
 target_include_directories(dropgrid_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dropgrid>)

@@ -10,34 +10,13 @@
 #include "core/model/member_properties.hpp"
 #include "core/model/rigid_drop.hpp"
 #include "core/number_text.hpp"
+#include "io/calculix_sections.hpp"
 
 namespace dropgrid {
 namespace {
 
-constexpr double kKappa = 5.0 / 6.0;      // shear coefficient of a rectangle
-constexpr double kShearTarget = 1e-2;     // the Timoshenko parameter the sections are made for
-constexpr double kNu = 0;                 // the bricks' Poisson ratio (one brick across a section with nu > 0 bends E / (1 - nu²) too stiffly)
 constexpr double kArmStiffening = 1e4;    // rotary inertia's arms (*FREQUENCY) bend 1e-4 as much as the structure
 constexpr double kTinyMass = 1e-9;        // of the model's mass: the beams' bricks, and massless nodes off the beams in a drop
-
-// St Venant's torsion constant of a b x h rectangle over its I = b h³ / 12 (bending about the
-// b side): Roark's J = beta s t³ (s the long side, t the short, beta = 1/3 - 0.21 (t/s)
-// (1 - (t/s)⁴ / 12)). Increasing in the aspect a = b / h, from 0 to 4.
-double torsion_ratio(double a) {
-  auto beta = [](double q) { return 1.0 / 3.0 - 0.21 * q * (1 - std::pow(q, 4) / 12); };  // q = short / long
-  if (a >= 1) return 12 * beta(1 / a);     // J = beta b h³
-  return 12 * beta(a) * a * a;             // J = beta h b³
-}
-
-// A section as exported: ccx's section type and its data line, the material, the area, and
-// phi L² (the Timoshenko parameter phi = 12 E I / (kappa G A L²) of a member of length L).
-struct ExportedSection {
-  std::string type = "RECT";
-  std::vector<double> data;  // RECT: b (direction 1), h (direction 2)
-  double E = 0, nu = kNu;
-  double area = 0, phi_l2 = 0;
-  bool torsion = true;
-};
 
 // CalculiX reads at most 20 characters a number: 12 significant digits (1e-12 of the value, far
 // below what a comparison of frequencies resolves).
@@ -133,97 +112,6 @@ class Deck {
   std::map<double, std::vector<int>> masses_of_;
 };
 
-// A shape ccx has (rectangle, tube, pipe) as that section of the material, where the model's EI
-// and GJ are the shape's own; otherwise nothing.
-std::optional<ExportedSection> native_section(const Model& m, const Section& sec, const std::string& key, CalculixExport& out) {
-  if (sec.shape.empty() || !sec.shape_rigidities || sec.material < 0) return std::nullopt;
-  const Material& mat = m.materials[static_cast<std::size_t>(sec.material)];
-  const ShapeDimensions& d = sec.dims;
-  ExportedSection e;
-  e.E = mat.E;
-  e.nu = mat.G ? mat.E / (2 * *mat.G) - 1 : kNu;
-  e.area = sec.A.value_or(0);
-  double kappa = 0;
-  if (sec.shape == "rectangle") {
-    e.data = {d.width, d.height}, kappa = 5.0 / 6.0;
-  } else if (sec.shape == "tube") {
-    e.type = "BOX", e.data = {d.width, d.height, d.wall, d.wall, d.wall, d.wall};
-    kappa = 2 * (d.height - d.wall) * d.wall / e.area;  // the webs carry the shear
-  } else if (sec.shape == "pipe") {
-    e.type = "PIPE", e.data = {d.diameter / 2, d.wall}, kappa = 0.5;  // a thin ring
-  } else {
-    out.notes.push_back(key + ": CalculiX has no " + sec.shape + " section: its equivalent rectangle");
-    return std::nullopt;
-  }
-  if (!(e.nu > -1 && e.nu < 0.5)) {
-    out.notes.push_back(key + ": E / (2 G) - 1 = " + short_number(e.nu, 4) + " is no Poisson ratio: its equivalent rectangle");
-    return std::nullopt;
-  }
-  e.phi_l2 = 24 * (1 + e.nu) * sec.EI / mat.E / (kappa * e.area);
-  return e;
-}
-
-std::string section_note(const std::string& key, const ExportedSection& e, const std::string& what) {
-  std::ostringstream t;
-  t << key << ": SECTION=" << e.type << " ";
-  for (std::size_t i = 0; i < e.data.size(); ++i) t << (i ? "," : "") << short_number(e.data[i], 6);
-  t << ", E = " << short_number(e.E, 6) << ", nu = " << short_number(e.nu, 6) << " (" << what << ")";
-  return t.str();
-}
-
-// The section of every section the members use (docs/calculix.md): the equivalent rectangle of
-// the model's EI and GJ, or with `native` CalculiX's own for the shapes it has.
-std::vector<ExportedSection> exported_sections(const Model& m, bool on_x_line, bool native, CalculixExport& out, bool& hold_twist) {
-  std::vector<double> shortest(m.sections.size(), 1e300);
-  for (const Member& mem : m.members) shortest[static_cast<std::size_t>(mem.section)] = std::min(shortest[static_cast<std::size_t>(mem.section)], member_length(m, mem));
-  std::vector<ExportedSection> exported(m.sections.size());
-  for (std::size_t s = 0; s < m.sections.size(); ++s) {
-    if (shortest[s] >= 1e300) continue;
-    const Section& sec = m.sections[s];
-    const std::string key = "sections." + sec.name;
-    if (!(sec.EI > 0)) throw ModelError(key, "no bending stiffness to export");
-    if (shortest[s] <= 0) throw ModelError(key, "a member of zero length");
-    if (native)
-      if (std::optional<ExportedSection> own = native_section(m, sec, key, out)) {
-        exported[s] = *own;
-        out.notes.push_back(section_note(key, *own, "the shape's own"));
-        continue;
-      }
-    ExportedSection& r = exported[s];
-    double ratio = 1;  // J_rect / I_rect
-    if (sec.GJ > 0) {
-      const double gj_over_ei = sec.GJ / sec.EI;
-      double want = 2 * (1 + r.nu) * gj_over_ei;
-      if (want > 3.95) {  // beyond the thinnest wide strip: a smaller Poisson ratio stiffens the shear
-        r.nu = 3.95 / (2 * gj_over_ei) - 1;
-        if (r.nu < -0.45)
-          throw ModelError(key, "GJ / EI = " + short_number(gj_over_ei, 4) + ": a CalculiX rectangle twists at most 3.6 times as stiffly as it bends");
-        want = 3.95;
-      }
-      double lo = 1e-5, hi = 1e5;  // the aspect b / h whose torsion ratio is `want`
-      for (int it = 0; it < 200; ++it) {
-        const double mid = std::sqrt(lo * hi);
-        (torsion_ratio(mid) < want ? lo : hi) = mid;
-      }
-      ratio = std::sqrt(lo * hi);
-    } else {
-      if (!on_x_line)
-        throw ModelError(key, "no torsional stiffness (GJ = 0): a CalculiX beam always twists, and the export holds the twist only "
-                         "for a model on one line along x");
-      r.torsion = false;
-      hold_twist = true;
-    }
-    // Depth from the Timoshenko parameter wanted on the shortest member: phi = 2 (1 + nu) h² / (kappa L²).
-    const double h = shortest[s] * std::sqrt(kShearTarget * kKappa / (2 * (1 + r.nu))), b = ratio * h;
-    r.data = {b, h};
-    r.E = sec.EI / (b * std::pow(h, 3) / 12);
-    r.area = b * h;
-    r.phi_l2 = 2 * (1 + r.nu) * h * h / kKappa;
-    out.notes.push_back(section_note(key, r, r.torsion ? "equivalent rectangle: EI and GJ as the model's" : "equivalent rectangle: EI as the model's, its twist held"));
-  }
-  return exported;
-}
-
 }  // namespace
 
 void check_calculix_drop(const Model& m) {
@@ -270,7 +158,7 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     }
 
   bool hold_twist = false;
-  const std::vector<ExportedSection> sections = exported_sections(m, on_x_line, options.native_shapes, out, hold_twist);
+  const std::vector<CalculixSection> sections = calculix_sections(m, on_x_line, options.native_shapes, out.notes, hold_twist);
   for (const Member& mem : m.members) {
     const double l = member_length(m, mem);
     out.max_shear_parameter = std::max(out.max_shear_parameter, sections[static_cast<std::size_t>(mem.section)].phi_l2 / (l * l));
@@ -302,7 +190,7 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
                          std::to_string(deck.ccx(mem.b)));
   }
   int set = 0;
-  auto beam_section = [&](const std::string& elset, const ExportedSection& e, const std::string& material, Direction d) {
+  auto beam_section = [&](const std::string& elset, const CalculixSection& e, const std::string& material, Direction d) {
     deck.props << "*BEAM SECTION,ELSET=" << elset << ",MATERIAL=" << material << ",SECTION=" << e.type << "\n";
     for (std::size_t i = 0; i < e.data.size(); ++i) deck.props << (i ? "," : "") << num(e.data[i]);
     deck.props << "\n" << num(d.first * 1e-9) << "," << num(d.second * 1e-9) << ",0\n";
@@ -374,7 +262,7 @@ CalculixExport calculix_inp(const Model& m, const CalculixOptions& options) {
     if (arms[k].str().empty()) continue;
     const std::string elset = element_set('A', k + 1);
     deck.elements << "*ELEMENT,TYPE=B32R,ELSET=" << elset << "\n" << arms[k].str();
-    ExportedSection square;
+    CalculixSection square;
     square.data = {arm_side, arm_side};
     beam_section(elset, square, "ARM", k == 0 ? Direction{0, 1000000000} : Direction{-1000000000, 0});
     if (k == 0 || arms[0].str().empty())
