@@ -137,8 +137,33 @@ BlockCholesky& DropProblem::massless_factor() {
   return pads_stiffen_ ? k22p_factor_ : const_cast<BlockCholesky&>(cs_->k22_factor());
 }
 
+bool DropProblem::dense_recovery(const Vector& f) {
+  if (n2_ == 0 || static_cast<double>(n1_) * static_cast<double>(n2_) > kDenseRecovery) return false;
+  std::vector<double> key{pads_stiffen_ ? 1.0 : 0.0};
+  if (pads_stiffen_) key.insert(key.end(), factored_s_.begin(), factored_s_.end());
+  if (!recovery_made_ || key != recovery_key_) {
+    recovery_ = Eigen::MatrixXd(cs_->blocks().k12.transpose());  // K21
+    massless_factor().solve(recovery_.data(), recovery_.data(), n1_);
+    recovery_key_ = std::move(key);
+    recovery_made_ = true;
+    recovery_f2_.resize(0);
+  }
+  if (recovery_f2_.size() != n2_ || recovery_f2_ != f.tail(n2_)) {
+    recovery_f2_ = f.tail(n2_);
+    recovery_rhs_ = recovery_f2_;
+    massless_factor().solve(recovery_rhs_.data(), recovery_rhs_.data(), 1);
+  }
+  return true;
+}
+
 void DropProblem::massless(const double* q, const double* v, const Vector& f, bool want_v2) {
   if (n2_ == 0) return;
+  if (dense_recovery(f)) {
+    q2_ = recovery_rhs_;
+    q2_.noalias() -= recovery_ * Eigen::Map<const Vector>(q, n1_);
+    if (want_v2) v2_.noalias() = -(recovery_ * Eigen::Map<const Vector>(v, n1_));
+    return;
+  }
   const PartitionedMatrix& b = cs_->blocks();
   // Column 0: f2 - K21 q; column 1: -K21 v.
   multiply_transposed(b.k12, q, x2_.col(0).data(), -1.0, 0.0);
@@ -349,8 +374,12 @@ const Kinematics& DropProblem::kinematics(const double* y, const double* ydot) {
   k.u.head(n1_) = Eigen::Map<const Vector>(y, n1_);
   k.v.head(n1_) = Eigen::Map<const Vector>(y + n1_, n1_);
   k.a.head(n1_) = Eigen::Map<const Vector>(ydot + n1_, n1_);
-  if (n2_ > 0) {
-    total_force(y, f_);
+  if (n2_ > 0 && (total_force(y, f_), dense_recovery(f_))) {
+    k.u.tail(n2_) = recovery_rhs_;
+    k.u.tail(n2_).noalias() -= recovery_ * k.u.head(n1_);
+    k.v.tail(n2_).noalias() = -(recovery_ * k.v.head(n1_));
+    k.a.tail(n2_).noalias() = -(recovery_ * k.a.head(n1_));
+  } else if (n2_ > 0) {
     Eigen::MatrixXd& x = x3_;
     x.resize(n2_, 3);
     const PartitionedMatrix& b = cs_->blocks();
@@ -370,6 +399,13 @@ void DropProblem::massless_displacements(const double* const* y, int count, Eige
   out.resize(n2_, count);
   if (n2_ == 0 || count == 0) return;
   total_force(y[0], f_);  // its massless part is the same for every state: loads and pieces
+  if (dense_recovery(f_)) {
+    for (int k = 0; k < count; ++k) {
+      out.col(k) = recovery_rhs_;
+      out.col(k).noalias() -= recovery_ * Eigen::Map<const Vector>(y[k], n1_);
+    }
+    return;
+  }
   const PartitionedMatrix& b = cs_->blocks();
   for (int k = 0; k < count; ++k) {
     multiply_transposed(b.k12, y[k], out.col(k).data(), -1.0, 0.0);
@@ -384,6 +420,11 @@ void DropProblem::massless_series(const Eigen::MatrixXd& q1, Eigen::MatrixXd& q2
   if (n2_ == 0 || m == 0) return;
   const std::vector<double> zero(static_cast<std::size_t>(n1_), 0.0);
   total_force(zero.data(), f_);
+  if (dense_recovery(f_)) {
+    q2.noalias() = -(recovery_ * q1);
+    q2.col(0) += recovery_rhs_;
+    return;
+  }
   const PartitionedMatrix& b = cs_->blocks();
   for (int j = 0; j < m; ++j) multiply_transposed(b.k12, q1.col(j).data(), q2.col(j).data(), -1.0, 0.0);
   q2.col(0) += f_.tail(n2_);

@@ -167,6 +167,13 @@ class DropProblem final : public PiecewiseLinearSystem {
   void total_force(const double* q, Vector& f) const;
   // Solves for q2 (and v2 when want_v2) from q, v and f.
   void massless(const double* q, const double* v, const Vector& f, bool want_v2);
+  // Where the massed and massless DOFs are few (n1 n2 <= kDenseRecovery), the massless ones as a
+  // dense map of the massed: q2 = recovery_rhs_ - recovery_ q, recovery_ = K22'⁻¹ K21 and
+  // recovery_rhs_ = K22'⁻¹ f2, made again when K22' or f2 changes (one product instead of a
+  // sparse product and two triangular solves: a fifth of an M37 drop with `exact`). False
+  // where they are not few.
+  bool dense_recovery(const Vector& f);
+  static constexpr double kDenseRecovery = 1 << 18;  // entries of recovery_: 2 MiB
   // K22' = K22 + the stiffnesses of the massless pads' current pieces, refactored when one of
   // them changed.
   void factor_pieces();
@@ -255,6 +262,10 @@ class DropProblem final : public PiecewiseLinearSystem {
   Vector f_, q2_, v2_, r1_, kv_, cv_;
   Eigen::MatrixXd x2_, x3_;
   Kinematics kinematics_;
+  Eigen::MatrixXd recovery_;           // dense_recovery(): K22'⁻¹ K21, for the factor of recovery_key_
+  Vector recovery_rhs_, recovery_f2_;  // K22'⁻¹ f2, for that f2
+  std::vector<double> recovery_key_;   // pads_stiffen_ and factored_s_ when recovery_ was made
+  bool recovery_made_ = false;
 
   // Newton matrix
   SparseMatrix newton_pattern_;  // a M + gC + c K, pattern fixed at construction
