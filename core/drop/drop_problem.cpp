@@ -139,13 +139,10 @@ BlockCholesky& DropProblem::massless_factor() {
 
 bool DropProblem::dense_recovery(const Vector& f) {
   if (n2_ == 0 || static_cast<double>(n1_) * static_cast<double>(n2_) > kDenseRecovery) return false;
-  std::vector<double> key{pads_stiffen_ ? 1.0 : 0.0};
-  if (pads_stiffen_) key.insert(key.end(), factored_s_.begin(), factored_s_.end());
-  if (!recovery_made_ || key != recovery_key_) {
+  if (recovery_version_ != massless_factor_version_) {
     recovery_ = Eigen::MatrixXd(cs_->blocks().k12.transpose());  // K21
     massless_factor().solve(recovery_.data(), recovery_.data(), n1_);
-    recovery_key_ = std::move(key);
-    recovery_made_ = true;
+    recovery_version_ = massless_factor_version_;
     recovery_f2_.resize(0);
   }
   if (recovery_f2_.size() != n2_ || recovery_f2_ != f.tail(n2_)) {

@@ -250,6 +250,7 @@ class DropProblem final : public PiecewiseLinearSystem {
   BlockCholesky k22p_factor_;                         // K22 + the massless pads' stiffnesses
   std::vector<double> factored_s_;                    // the stiffnesses in k22p_factor_ (massless pads)
   bool pads_stiffen_ = false;                         // some massless pad has stiffness now
+  long massless_factor_version_ = 0;                  // counts the changes of massless_factor()
   double contact_tol_ = 0;                            // length within which a contact point is met
   bool need_v2_;
   double initial_kinetic_ = 0;
@@ -264,8 +265,7 @@ class DropProblem final : public PiecewiseLinearSystem {
   Kinematics kinematics_;
   Eigen::MatrixXd recovery_;           // dense_recovery(): K22'⁻¹ K21, for the factor of recovery_key_
   Vector recovery_rhs_, recovery_f2_;  // K22'⁻¹ f2, for that f2
-  std::vector<double> recovery_key_;   // pads_stiffen_ and factored_s_ when recovery_ was made
-  bool recovery_made_ = false;
+  long recovery_version_ = -1;         // the massless_factor_version_ recovery_ was made for
 
   // Newton matrix
   SparseMatrix newton_pattern_;  // a M + gC + c K, pattern fixed at construction

@@ -19,6 +19,7 @@ void DropProblem::factor_pieces() {
     if (s != factored_s_[j]) changed = true;
     if (s != 0) stiff = true;
   }
+  if (stiff != pads_stiffen_) ++massless_factor_version_;
   pads_stiffen_ = stiff;
   // Without pad stiffness K22' is K22 itself: its factor serves (massless_factor()).
   if (!stiff || (!changed && k22p_factor_.factorized())) return;
@@ -29,6 +30,7 @@ void DropProblem::factor_pieces() {
     k.coeffRef(pad_eq_[p] - n1_, pad_eq_[p] - n1_) += piece_[p].second;
   }
   if (!k22p_factor_.analyzed()) k22p_factor_.analyze(k);
+  ++massless_factor_version_;
   if (!k22p_factor_.factorize(k).ok()) {
     pads_stiffen_ = false;  // leave a usable factor (K22's) behind for the final report
     throw SolverError("the massless DOFs with their pads are not positive definite");
