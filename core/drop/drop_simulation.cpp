@@ -166,8 +166,9 @@ class DropRun {
     double t_hi = inside ? integ.internal_time() : t_;
     if (found.empty() && r == StepResult::step && !integ.finds_grazes() && find_graze(integ, t_prev, found, t_hi)) inside = true;
     const bool change = !found.empty();
-    emit_rows_inside(integ, t_prev, change);
-    sample_step(integ, t_prev);
+    const bool series = step_series(integ, t_prev) != nullptr;
+    emit_rows_inside(integ, t_prev, change, series);
+    sample_step(integ, t_prev, series);
     if (observer_.step) observer_.step(t_, integ.stats().steps);
     if (change) {
       g_end_valid_ = false;
@@ -281,13 +282,30 @@ class DropRun {
     return crossed;
   }
 
+  // The exact integrator's series over the step (null for the others, and for a step so short
+  // that the rows and peaks come from its ends).
+  const Eigen::MatrixXd* step_series(Stepper& integ, double t_prev) {
+    if (!(t_ - t_prev > 1e-6 * an_.output_interval)) return nullptr;
+    double about = 0;
+    const Eigen::MatrixXd* q = integ.exact_series(t_prev, t_, about);
+    if (q) track_.begin_exact_step(*q, about);
+    return q;
+  }
+
   // Rows strictly inside the step (and at its end unless an event happens there: those rows
-  // show the state after it), from the integrator's dense output.
-  void emit_rows_inside(Stepper& integ, double t_prev, bool change) {
+  // show the state after it), from the integrator's dense output, or the exact step's series.
+  void emit_rows_inside(Stepper& integ, double t_prev, bool change, bool series) {
     while (clock_.due(t_, eps_t_)) {
       const double tr = clock_.time();
       if (change && tr >= t_ - eps_t_) break;
       const double te = std::clamp(tr, t_prev, t_);  // a fixed step's end may miss tr by rounding
+      if (series) {
+        if (observer_.energy) integ.dense(te, 0, ys_);
+        row_.clear();
+        track_.sample_series(te, &row_);
+        finish_row(tr, ys_.data());
+        continue;
+      }
       integ.dense(te, 0, ys_);
       integ.dense(te, 1, yds_);
       emit(tr, ys_.data(), yds_.data());
@@ -296,18 +314,17 @@ class DropRun {
 
   // Peaks inside the step (the interpolant's derivative is not used inside steps so short that
   // its differences would be rounding) and at its end.
-  void sample_step(Stepper& integ, double t_prev) {
+  void sample_step(Stepper& integ, double t_prev, bool series) {
+    if (series) {  // the end included; y' is not kept (the next step and a restart do without)
+      track_.exact_peaks_in_step(t_prev, t_);
+      return;
+    }
     integ.dense(t_, 1, ydot_);
     if (t_ - t_prev > 1e-6 * an_.output_interval) {
-      double about = 0;
-      if (const Eigen::MatrixXd* q = integ.exact_series(t_prev, t_, about)) {
-        track_.exact_peaks_in_step(t_prev, t_, *q, about);
-      } else {
-        const double tm = 0.5 * (t_prev + t_);
-        integ.dense(tm, 0, ys_);
-        integ.dense(tm, 1, yds_);
-        track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data());
-      }
+      const double tm = 0.5 * (t_prev + t_);
+      integ.dense(tm, 0, ys_);
+      integ.dense(tm, 1, yds_);
+      track_.peaks_in_step(y0_.data(), yd0_.data(), ys_.data(), yds_.data(), y_.data(), ydot_.data());
     }
     track_.sample(t_, y_.data(), ydot_.data(), nullptr);
   }
@@ -333,6 +350,12 @@ class DropRun {
   void emit(double t, const double* y, const double* yd) {
     row_.clear();
     track_.sample(t, y, yd, &row_);
+    finish_row(t, y);
+  }
+
+  // The rest of the history row at t whose values track_ has just sampled into row_ (y: the
+  // state, read only by the energy observer).
+  void finish_row(double t, const double* y) {
     track_.note_largest_moment(t);
     if (observer_.row) observer_.row(t, row_);
     if (observer_.energy) observer_.energy(t, energy_of(y, nullptr));

@@ -64,11 +64,54 @@ RunTracker::RunTracker(DropProblem& problem)
 }
 
 Snapshot RunTracker::snapshot(double t, long row) const {
-  return {t, row, p_.last_kinematics(), end_forces_, pad_force_, pad_crush_};
+  return {t, row, *last_kinematics_, end_forces_, pad_force_, pad_crush_};
 }
 
 void RunTracker::sample(double t, const double* y, const double* ydot, std::vector<double>* row) {
-  const Kinematics& k = p_.kinematics(y, ydot);
+  sample_kinematics(t, p_.kinematics(y, ydot), row);
+}
+
+void RunTracker::begin_exact_step(const Eigen::MatrixXd& q1, double tm) {
+  q1_series_ = &q1;
+  series_tm_ = tm;
+  q2_made_ = false;
+  ++stamp_;
+}
+
+const Eigen::MatrixXd& RunTracker::massless_step_series() {
+  if (!q2_made_) {
+    p_.massless_series(*q1_series_, q2_series_);
+    q2_made_ = true;
+  }
+  return q2_series_;
+}
+
+void RunTracker::sample_series(double t, std::vector<double>* row) {
+  const double s = t - series_tm_;
+  Kinematics& k = series_kinematics_;
+  const int n1 = p_.n1(), n = dofs_.n_active();
+  k.u.resize(n);
+  k.v.resize(n);
+  k.a.resize(n);
+  // Horner's scheme for the value and its first two derivatives (a = 2 d2), on whole columns.
+  auto horner = [s](const Eigen::MatrixXd& q, auto u, auto v, auto a) {
+    u.setZero();
+    v.setZero();
+    a.setZero();
+    for (Eigen::Index j = q.cols(); j-- > 0;) {
+      a = a * s + v;
+      v = v * s + u;
+      u = u * s + q.col(j);
+    }
+    a *= 2;
+  };
+  horner(*q1_series_, k.u.head(n1), k.v.head(n1), k.a.head(n1));
+  if (n > n1) horner(massless_step_series(), k.u.tail(n - n1), k.v.tail(n - n1), k.a.tail(n - n1));
+  sample_kinematics(t, k, row);
+}
+
+void RunTracker::sample_kinematics(double t, const Kinematics& k, std::vector<double>* row) {
+  last_kinematics_ = &k;
   sample_nodes(k, row);
   sample_pads(k, row);
   if (row && model_.output_rotations)
@@ -231,11 +274,7 @@ const MotionSeries& RunTracker::step_series(int eq) {
   if (series_stamp_[e] == stamp_) return w;
   series_stamp_[e] = stamp_;
   const int n1 = p_.n1();
-  if (eq >= n1 && !q2_made_) {
-    p_.massless_series(*q1_series_, q2_series_);
-    q2_made_ = true;
-  }
-  const Eigen::MatrixXd& q = eq < n1 ? *q1_series_ : q2_series_;
+  const Eigen::MatrixXd& q = eq < n1 ? *q1_series_ : massless_step_series();
   const Eigen::Index row = eq < n1 ? eq : eq - n1;
   w.tm = series_tm_;
   w.c.resize(static_cast<std::size_t>(q.cols()));
@@ -243,11 +282,8 @@ const MotionSeries& RunTracker::step_series(int eq) {
   return w;
 }
 
-void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd& q1, double tm) {
-  q1_series_ = &q1;
-  series_tm_ = tm;
-  q2_made_ = false;
-  ++stamp_;
+void RunTracker::exact_peaks_in_step(double t0, double t1) {
+  const double tm = series_tm_;
   // The series are about tm, which may be another point than the step's middle (the
   // integrator's step, which an event cut short): their bounds are taken over the farther end.
   const double r = std::max(t1 - tm, tm - t0);
@@ -265,8 +301,13 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
     return b;
   };
   auto may_turn = [](const Bounds& b, int k) { return !(std::abs(b.middle[k + 1]) > b.spread[k + 1]); };  // derivative k + 1 may change sign
-  auto could_pass = [&](const Bounds& b, int k, double lo, double hi) {
-    return (b.middle[k] - b.spread[k] < lo || b.middle[k] + b.spread[k] > hi) && may_turn(b, k);
+  auto passes = [](const Bounds& b, int k, double lo, double hi) { return b.middle[k] - b.spread[k] < lo || b.middle[k] + b.spread[k] > hi; };
+  // The step's end is looked at too, wherever a value could pass its peak: it is where a
+  // value that moves one way through the step peaks (the drop run samples no step end).
+  auto at_end = [&](const MotionSeries& x, auto at) {
+    double s[4];
+    x.at(t1, s);
+    at(t1, s);
   };
   std::vector<char> done(static_cast<std::size_t>(dofs_.n_active()), 0);
   auto pads_on = [&](int eq, const MotionSeries& x, const Bounds& b) {
@@ -274,8 +315,10 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
       if (p_.pad_equation(static_cast<int>(i)) != eq) continue;
       const CushionPad& pad = p_.pads()[i];
       // The crush does not grow with w: its largest is at w's smallest.
-      if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush) || !may_turn(b, 0)) continue;
-      each_turn(x, 1, t0, t1, tol, [&](double, const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); });
+      if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush)) continue;
+      auto at = [&](double, const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); };
+      at_end(x, at);
+      if (may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
     }
   };
   // Output nodes: w's extrema where v is zero, a's where the jerk is.
@@ -286,10 +329,11 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
     const MotionSeries& x = step_series(eq);
     const Bounds b = bounds_of(x);
     const double g = model_.gravity > 0 ? model_.gravity : 1.0;
-    if (could_pass(b, 0, node.min_w, node.max_w))
-      each_turn(x, 1, t0, t1, tol, [&](double, const double* s) { peak(node, s[0], s[2]); });
-    if (could_pass(b, 2, node.min_accel_g * g, node.peak_accel_g * g))
-      each_turn(x, 3, t0, t1, tol, [&](double, const double* s) { peak(node, s[0], s[2]); });
+    const bool w_passes = passes(b, 0, node.min_w, node.max_w), a_passes = passes(b, 2, node.min_accel_g * g, node.peak_accel_g * g);
+    auto at = [&](double, const double* s) { peak(node, s[0], s[2]); };
+    if (w_passes || a_passes) at_end(x, at);
+    if (w_passes && may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
+    if (a_passes && may_turn(b, 2)) each_turn(x, 3, t0, t1, tol, at);
     pads_on(eq, x, b);
     done[static_cast<std::size_t>(eq)] = 1;
   }
@@ -341,12 +385,13 @@ void RunTracker::exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd
       if (!any[static_cast<std::size_t>(row)]) continue;
       double& peak_value = row < 2 ? members_[i].max_moment : members_[i].max_torque;
       const Bounds& br = b[static_cast<std::size_t>(row)];
-      const bool own = could_pass(br, 0, -peak_value, peak_value);
-      if (!own && !(stress_may_pass && may_turn(br, 0))) continue;
-      each_turn(f[static_cast<std::size_t>(row)], 1, t0, t1, tol, [&](double t, const double* s) {
+      if (!passes(br, 0, -peak_value, peak_value) && !stress_may_pass) continue;
+      auto at = [&](double t, const double* s) {
         peak_value = std::max(peak_value, std::abs(s[0]));
         if (stressed) stress_at(t);
-      });
+      };
+      at_end(f[static_cast<std::size_t>(row)], at);
+      if (may_turn(br, 0)) each_turn(f[static_cast<std::size_t>(row)], 1, t0, t1, tol, at);
     }
   }
 }

@@ -78,15 +78,21 @@ class RunTracker {
   /// values at its start (0), middle (m) and end (1).
   void peaks_in_step(const double* y0, const double* yd0, const double* ym, const double* ydm, const double* y1,
                      const double* yd1);
-  /// The same from the exact solution (ExactIntegrator): q1 holds every massed DOF's motion
-  /// over the step [t0, t1] as a Taylor series about tm (a row each; the massless DOFs' follow,
-  /// DropProblem::massless_series). The extrema of w and of a are located where v and the jerk
+  /// The exact integrator's step (ExactIntegrator::exact_series): q1 holds every massed DOF's
+  /// motion over it as a Taylor series about tm (a row each; the massless DOFs' follow,
+  /// DropProblem::massless_series, made when first needed). sample_series and
+  /// exact_peaks_in_step read it until the next call; q1 must live as long.
+  void begin_exact_step(const Eigen::MatrixXd& q1, double tm);
+  /// sample() at t inside that step, from its series: every DOF's u, v and a by one Horner pass
+  /// (the series holds the motion to round-off over the step).
+  void sample_series(double t, std::vector<double>* row);
+  /// The peaks inside [t0, t1] of that step from its series. The extrema of w and of a are located where v and the jerk
   /// change sign (at the step's ends and middle, then by regula falsi), and those of the
   /// members' end moments and torques where their own derivatives do, so the peaks of every
   /// output node, the largest crush of every pad and the members' largest moments are those of
   /// the solution itself. Only values that could pass their running peak inside the step (by
   /// their series' bounds) are searched.
-  void exact_peaks_in_step(double t0, double t1, const Eigen::MatrixXd& q1, double tm);
+  void exact_peaks_in_step(double t0, double t1);
   void on_event(const PadEvent& e);
   /// The structure at the last sample that made a history row.
   Snapshot snapshot(double t, long row) const;
@@ -105,6 +111,8 @@ class RunTracker {
 
  private:
   void peak(NodePeaks& n, double w, double a);
+  // sample() from the kinematics of every DOF.
+  void sample_kinematics(double t, const Kinematics& k, std::vector<double>* row);
   void sample_nodes(const Kinematics& k, std::vector<double>* row);
   void sample_pads(const Kinematics& k, std::vector<double>* row);
   // The members' peaks at displacements u; with store, their end forces are kept (snapshots).
@@ -132,6 +140,7 @@ class RunTracker {
   // exact_peaks_in_step: each DOF's series over the current step, made when first asked for
   // (valid where series_stamp_ is stamp_), the massless ones from one solve (q2_series_).
   const MotionSeries& step_series(int eq);
+  const Eigen::MatrixXd& massless_step_series();
   std::vector<MotionSeries> step_series_;
   std::vector<long> series_stamp_;
   long stamp_ = 0;
@@ -139,6 +148,8 @@ class RunTracker {
   double series_tm_ = 0;
   Eigen::MatrixXd q2_series_;
   bool q2_made_ = false;
+  Kinematics series_kinematics_;               // sample_series's
+  const Kinematics* last_kinematics_ = nullptr;  // of the last sample
   std::vector<MemberEndForces> end_forces_;    // at the last sample
   std::vector<double> pad_force_, pad_crush_;  // at the last history row
   bool started_ = false;
