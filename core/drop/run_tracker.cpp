@@ -57,8 +57,33 @@ RunTracker::RunTracker(DropProblem& problem)
     }
     member_maps_.push_back(map);
   }
-  step_series_.resize(static_cast<std::size_t>(dofs_.n_active()));
-  series_stamp_.assign(step_series_.size(), 0);
+  // The quantities of exact_peaks_in_step as columns over the DOFs: each output node's w, each
+  // pad's w, each member's end moments and torque.
+  std::vector<Eigen::Triplet<double, int>> entries;
+  int nq = 0;
+  for (int n : model_.output_nodes) {
+    const int eq = dofs_.index(n, Dof::w);
+    node_q_.push_back(eq >= 0 ? nq : -1);
+    if (eq >= 0) entries.emplace_back(eq, nq++, 1.0);
+  }
+  for (std::size_t i = 0; i < pads_.size(); ++i) {
+    pad_q_.push_back(nq);
+    entries.emplace_back(p_.pad_equation(static_cast<int>(i)), nq++, 1.0);
+  }
+  for (const MemberMap& map : member_maps_) {
+    std::array<int, 3> q{-1, -1, -1};
+    for (int row = 0; row < 3; ++row)
+      for (int j = 0; j < 6; ++j) {
+        const int eq = map.eq[static_cast<std::size_t>(j)];
+        if (eq < 0 || map.s(row, j) == 0) continue;
+        int& column = q[static_cast<std::size_t>(row)];
+        if (column < 0) column = nq++;
+        entries.emplace_back(eq, column, map.s(row, j));
+      }
+    member_q_.push_back(q);
+  }
+  quantity_rows_.resize(dofs_.n_active(), nq);
+  quantity_rows_.setFromTriplets(entries.begin(), entries.end());
   pad_force_.assign(pads_.size(), 0.0);
   pad_crush_.assign(pads_.size(), 0.0);
 }
@@ -75,7 +100,6 @@ void RunTracker::begin_exact_step(const Eigen::MatrixXd& q1, double tm) {
   q1_series_ = &q1;
   series_tm_ = tm;
   q2_made_ = false;
-  ++stamp_;
 }
 
 const Eigen::MatrixXd& RunTracker::massless_step_series() {
@@ -93,20 +117,25 @@ void RunTracker::sample_series(double t, std::vector<double>* row) {
   k.u.resize(n);
   k.v.resize(n);
   k.a.resize(n);
-  // Horner's scheme for the value and its first two derivatives (a = 2 d2), on whole columns.
-  auto horner = [s](const Eigen::MatrixXd& q, auto u, auto v, auto a) {
-    u.setZero();
-    v.setZero();
-    a.setZero();
+  // Horner's scheme for the value and its first two derivatives (a = 2 d2), a column (one
+  // power of s) at a time over all rows.
+  auto horner = [s](const Eigen::MatrixXd& q, double* __restrict u, double* __restrict v, double* __restrict a) {
+    const Eigen::Index rows = q.rows();
+    std::fill(u, u + rows, 0.0);
+    std::fill(v, v + rows, 0.0);
+    std::fill(a, a + rows, 0.0);
     for (Eigen::Index j = q.cols(); j-- > 0;) {
-      a = a * s + v;
-      v = v * s + u;
-      u = u * s + q.col(j);
+      const double* c = q.data() + j * rows;
+      for (Eigen::Index e = 0; e < rows; ++e) {
+        a[e] = a[e] * s + v[e];
+        v[e] = v[e] * s + u[e];
+        u[e] = u[e] * s + c[e];
+      }
     }
-    a *= 2;
+    for (Eigen::Index e = 0; e < rows; ++e) a[e] *= 2;
   };
-  horner(*q1_series_, k.u.head(n1), k.v.head(n1), k.a.head(n1));
-  if (n > n1) horner(massless_step_series(), k.u.tail(n - n1), k.v.tail(n - n1), k.a.tail(n - n1));
+  horner(*q1_series_, k.u.data(), k.v.data(), k.a.data());
+  if (n > n1) horner(massless_step_series(), k.u.data() + n1, k.v.data() + n1, k.a.data() + n1);
   sample_kinematics(t, k, row);
 }
 
@@ -236,9 +265,32 @@ void RunTracker::peaks_in_step(const double* y0, const double* yd0, const double
 
 namespace {
 
+// One quantity's motion over a step as its Taylor polynomial about tm, x(tm + s) = sum_j c_j
+// s^j (a column of RunTracker's series of the quantities).
+struct SeriesView {
+  double tm = 0;
+  const double* c = nullptr;
+  int n = 0;
+  /// The value and its first three derivatives at t (out[0..3]), by one Horner pass.
+  void at(double t, double* out) const {
+    const double s = t - tm;
+    double d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+    for (int j = n; j-- > 0;) {
+      d3 = d3 * s + d2;
+      d2 = d2 * s + d1;
+      d1 = d1 * s + d0;
+      d0 = d0 * s + c[j];
+    }
+    out[0] = d0;
+    out[1] = d1;
+    out[2] = 2 * d2;
+    out[3] = 6 * d3;
+  }
+};
+
 // Where derivative k (1 or 3) of series x changes sign inside [a, b], whose ends have the
 // opposite signs fa, fb of it: regula falsi (Illinois) to tol; s gets x's motion there.
-double sign_change(const MotionSeries& x, int k, double a, double fa, double b, double fb, double tol, double* s) {
+double sign_change(const SeriesView& x, int k, double a, double fa, double b, double fb, double tol, double* s) {
   const double sign = fa < 0 ? 1.0 : -1.0;  // rising through zero
   const double t = illinois(
       [&](double u) {
@@ -254,7 +306,7 @@ double sign_change(const MotionSeries& x, int k, double a, double fa, double b, 
 // between the ends and the middle: a step is at most a quarter of the fastest period, so each
 // half holds one turn of it at most).
 template <class At>
-void each_turn(const MotionSeries& x, int k, double t0, double t1, double tol, At at) {
+void each_turn(const SeriesView& x, int k, double t0, double t1, double tol, At at) {
   const double times[3] = {t0, 0.5 * (t0 + t1), t1};
   double ends[3][4], s[4];
   for (int h = 0; h < 3; ++h) x.at(times[h], ends[h]);
@@ -268,18 +320,22 @@ void each_turn(const MotionSeries& x, int k, double t0, double t1, double tol, A
 
 }  // namespace
 
-const MotionSeries& RunTracker::step_series(int eq) {
-  const auto e = static_cast<std::size_t>(eq);
-  MotionSeries& w = step_series_[e];
-  if (series_stamp_[e] == stamp_) return w;
-  series_stamp_[e] = stamp_;
+void RunTracker::quantity_series() {
+  const Eigen::MatrixXd& q1 = *q1_series_;
   const int n1 = p_.n1();
-  const Eigen::MatrixXd& q = eq < n1 ? *q1_series_ : massless_step_series();
-  const Eigen::Index row = eq < n1 ? eq : eq - n1;
-  w.tm = series_tm_;
-  w.c.resize(static_cast<std::size_t>(q.cols()));
-  for (Eigen::Index j = 0; j < q.cols(); ++j) w.c[static_cast<std::size_t>(j)] = q(row, j);
-  return w;
+  const auto terms = q1.cols();
+  quantity_series_.resize(terms, quantity_rows_.cols());
+  for (Eigen::Index q = 0; q < quantity_rows_.cols(); ++q) {
+    double* out = quantity_series_.col(q).data();
+    std::fill(out, out + terms, 0.0);
+    for (SparseMatrix::InnerIterator it(quantity_rows_, q); it; ++it) {
+      const bool massed = it.row() < n1;
+      const Eigen::MatrixXd& src = massed ? q1 : massless_step_series();
+      const Eigen::Index row = massed ? it.row() : it.row() - n1;
+      const double a = it.value();
+      for (Eigen::Index j = 0; j < terms; ++j) out[j] += a * src(row, j);
+    }
+  }
 }
 
 void RunTracker::exact_peaks_in_step(double t0, double t1) {
@@ -290,108 +346,104 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
   // An extremum's value is flat in time: located to 1e-7 of the step (a quarter of a period at
   // most), it is off by ~(omega 1e-7 h)² / 2 ~ 1e-14 of the motion.
   const double tol = 1e-7 * (t1 - t0);
-  // Only where a value could pass its running peak inside the step (its series' bounds) are its
-  // turning points looked for: after the first peaks, most steps look for none.
+  quantity_series();
+  const auto terms = static_cast<int>(quantity_series_.rows());
+  // Bounds of a value and its first three derivatives (k = 0 .. 3) within r of the middle:
+  // their values there, k! c_k, and how far each can move from it, the sum over j > k of
+  // j!/(j-k)! |c_j| r^(j-k) (the weights, the same for every quantity of the step).
+  weights_.setZero(terms, 4);
+  for (int j = 1; j < terms; ++j)
+    for (int k = 0; k < 4 && k < j; ++k) {
+      double w = 1;
+      for (int i = 0; i < k; ++i) w *= j - i;
+      weights_(j, k) = w * std::pow(r, j - k);
+    }
   struct Bounds {
     double middle[4], spread[4];
   };
-  auto bounds_of = [&](const MotionSeries& x) {
+  auto series_of = [&](int q) { return SeriesView{tm, quantity_series_.col(q).data(), terms}; };
+  auto bounds_of = [&](int q) {
     Bounds b;
-    x.bounds(r, b.middle, b.spread);
+    const double* c = quantity_series_.col(q).data();
+    const double factorial[4] = {1, 1, 2, 6};
+    for (int k = 0; k < 4; ++k) {
+      b.middle[k] = k < terms ? factorial[k] * c[k] : 0.0;
+      double spread = 0;
+      for (int j = k + 1; j < terms; ++j) spread += std::abs(c[j]) * weights_(j, k);
+      b.spread[k] = spread;
+    }
     return b;
   };
+  // Only where a value could pass its running peak inside the step (its series' bounds) are its
+  // turning points looked for: after the first peaks, most steps look for none.
   auto may_turn = [](const Bounds& b, int k) { return !(std::abs(b.middle[k + 1]) > b.spread[k + 1]); };  // derivative k + 1 may change sign
   auto passes = [](const Bounds& b, int k, double lo, double hi) { return b.middle[k] - b.spread[k] < lo || b.middle[k] + b.spread[k] > hi; };
   // The step's end is looked at too, wherever a value could pass its peak: it is where a
   // value that moves one way through the step peaks (the drop run samples no step end).
-  auto at_end = [&](const MotionSeries& x, auto at) {
+  auto at_end = [&](const SeriesView& x, auto at) {
     double s[4];
     x.at(t1, s);
     at(t1, s);
   };
-  std::vector<char> done(static_cast<std::size_t>(dofs_.n_active()), 0);
-  auto pads_on = [&](int eq, const MotionSeries& x, const Bounds& b) {
-    for (std::size_t i = 0; i < pads_.size(); ++i) {
-      if (p_.pad_equation(static_cast<int>(i)) != eq) continue;
-      const CushionPad& pad = p_.pads()[i];
-      // The crush does not grow with w: its largest is at w's smallest.
-      if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush)) continue;
-      auto at = [&](double, const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); };
-      at_end(x, at);
-      if (may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
-    }
-  };
+  const double g = model_.gravity > 0 ? model_.gravity : 1.0;
   // Output nodes: w's extrema where v is zero, a's where the jerk is.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const int eq = dofs_.index(model_.output_nodes[i], Dof::w);
-    if (eq < 0) continue;
+    if (node_q_[i] < 0) continue;
     NodePeaks& node = nodes_[i];
-    const MotionSeries& x = step_series(eq);
-    const Bounds b = bounds_of(x);
-    const double g = model_.gravity > 0 ? model_.gravity : 1.0;
+    const SeriesView x = series_of(node_q_[i]);
+    const Bounds b = bounds_of(node_q_[i]);
     const bool w_passes = passes(b, 0, node.min_w, node.max_w), a_passes = passes(b, 2, node.min_accel_g * g, node.peak_accel_g * g);
     auto at = [&](double, const double* s) { peak(node, s[0], s[2]); };
     if (w_passes || a_passes) at_end(x, at);
     if (w_passes && may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
     if (a_passes && may_turn(b, 2)) each_turn(x, 3, t0, t1, tol, at);
-    pads_on(eq, x, b);
-    done[static_cast<std::size_t>(eq)] = 1;
   }
+  // Pads: the crush does not grow with w, so its largest is at w's smallest.
   for (std::size_t i = 0; i < pads_.size(); ++i) {
-    const int eq = p_.pad_equation(static_cast<int>(i));
-    if (done[static_cast<std::size_t>(eq)]) continue;
-    const MotionSeries& x = step_series(eq);
-    pads_on(eq, x, bounds_of(x));
-    done[static_cast<std::size_t>(eq)] = 1;
+    const CushionPad& pad = p_.pads()[i];
+    const Bounds b = bounds_of(pad_q_[i]);
+    if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush)) continue;
+    const SeriesView x = series_of(pad_q_[i]);
+    auto at = [&](double, const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); };
+    at_end(x, at);
+    if (may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
   }
   // Members: their end moments and torque are linear in the end displacements, so each is a
   // series too, and its extrema are where its own derivative is zero. A member's stress is
   // evaluated at the turning points of all three where it could pass its running peak.
-  std::array<MotionSeries, 3> f;
-  for (MotionSeries& x : f) x.tm = tm;
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    const MemberMap& map = member_maps_[i];
-    std::array<bool, 3> any{};
+    const std::array<int, 3>& q = member_q_[i];
+    const StressModuli& moduli = member_maps_[i].stress;
+    const bool stressed = moduli.any();
     std::array<Bounds, 3> b{};
-    for (int row = 0; row < 3; ++row) {
-      MotionSeries& x = f[static_cast<std::size_t>(row)];
-      x.c.clear();
-      for (int j = 0; j < 6; ++j) {
-        const double a = map.s(row, j);
-        if (map.eq[static_cast<std::size_t>(j)] < 0 || a == 0) continue;
-        const MotionSeries& u = step_series(map.eq[static_cast<std::size_t>(j)]);
-        if (x.c.size() < u.c.size()) x.c.resize(u.c.size(), 0.0);
-        for (std::size_t k = 0; k < u.c.size(); ++k) x.c[k] += a * u.c[k];
-        any[static_cast<std::size_t>(row)] = true;
+    double largest[3] = {0, 0, 0};
+    for (int row = 0; row < 3; ++row)
+      if (q[static_cast<std::size_t>(row)] >= 0) {
+        b[static_cast<std::size_t>(row)] = bounds_of(q[static_cast<std::size_t>(row)]);
+        largest[row] = std::abs(b[static_cast<std::size_t>(row)].middle[0]) + b[static_cast<std::size_t>(row)].spread[0];
       }
-      if (any[static_cast<std::size_t>(row)]) b[static_cast<std::size_t>(row)] = bounds_of(x);
-    }
-    auto largest = [&](int row) {
-      const Bounds& br = b[static_cast<std::size_t>(row)];
-      return any[static_cast<std::size_t>(row)] ? std::abs(br.middle[0]) + br.spread[0] : 0.0;
-    };
-    const bool stressed = map.stress.any();
-    const bool stress_may_pass = stressed && member_stress(map.stress, largest(0), largest(1), largest(2)) > members_[i].max_stress.value_or(0.0);
+    const bool stress_may_pass = stressed && member_stress(moduli, largest[0], largest[1], largest[2]) > members_[i].max_stress.value_or(0.0);
     auto stress_at = [&](double t) {
       double v[3] = {0, 0, 0}, s[4];
       for (int row = 0; row < 3; ++row)
-        if (any[static_cast<std::size_t>(row)]) {
-          f[static_cast<std::size_t>(row)].at(t, s);
+        if (q[static_cast<std::size_t>(row)] >= 0) {
+          series_of(q[static_cast<std::size_t>(row)]).at(t, s);
           v[row] = s[0];
         }
       stress(i, t, v[0], v[1], v[2]);
     };
     for (int row = 0; row < 3; ++row) {
-      if (!any[static_cast<std::size_t>(row)]) continue;
+      if (q[static_cast<std::size_t>(row)] < 0) continue;
       double& peak_value = row < 2 ? members_[i].max_moment : members_[i].max_torque;
       const Bounds& br = b[static_cast<std::size_t>(row)];
       if (!passes(br, 0, -peak_value, peak_value) && !stress_may_pass) continue;
+      const SeriesView x = series_of(q[static_cast<std::size_t>(row)]);
       auto at = [&](double t, const double* s) {
         peak_value = std::max(peak_value, std::abs(s[0]));
         if (stressed) stress_at(t);
       };
-      at_end(f[static_cast<std::size_t>(row)], at);
-      if (may_turn(br, 0)) each_turn(f[static_cast<std::size_t>(row)], 1, t0, t1, tol, at);
+      at_end(x, at);
+      if (may_turn(br, 0)) each_turn(x, 1, t0, t1, tol, at);
     }
   }
 }

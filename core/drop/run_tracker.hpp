@@ -137,13 +137,17 @@ class RunTracker {
     StressModuli stress;
   };
   std::vector<MemberMap> member_maps_;
-  // exact_peaks_in_step: each DOF's series over the current step, made when first asked for
-  // (valid where series_stamp_ is stamp_), the massless ones from one solve (q2_series_).
-  const MotionSeries& step_series(int eq);
+  // exact_peaks_in_step's quantities: each output node's w, each pad's w, each member's end
+  // moments and torque (-1: none, a node without w or a row of zeros), as the columns of
+  // quantity_rows_ over the active DOFs; quantity_series() makes their series over the step
+  // (a column each), from the massed DOFs' and, where needed, the massless ones' (one solve).
+  std::vector<int> node_q_, pad_q_;
+  std::vector<std::array<int, 3>> member_q_;
+  SparseMatrix quantity_rows_;
+  void quantity_series();
+  Eigen::MatrixXd quantity_series_;
+  Eigen::Matrix<double, Eigen::Dynamic, 4> weights_;
   const Eigen::MatrixXd& massless_step_series();
-  std::vector<MotionSeries> step_series_;
-  std::vector<long> series_stamp_;
-  long stamp_ = 0;
   const Eigen::MatrixXd* q1_series_ = nullptr;
   double series_tm_ = 0;
   Eigen::MatrixXd q2_series_;

@@ -26,55 +26,6 @@ struct IntegratorStats {
 
 enum class StepResult { step, root, stop };
 
-/// One DOF's displacement inside a step as its Taylor polynomial about the step's middle tm,
-/// w(tm + s) = sum_j c_j s^j (ExactIntegrator: the exact solution's own derivatives, to
-/// round-off over the step).
-struct MotionSeries {
-  double tm = 0;
-  std::vector<double> c;
-  /// The value and its first three derivatives at t (out[0..3]), by one Horner pass.
-  void at(double t, double* out) const {
-    const double s = t - tm;
-    double d0 = 0, d1 = 0, d2 = 0, d3 = 0;
-    for (std::size_t j = c.size(); j-- > 0;) {
-      d3 = d3 * s + d2;
-      d2 = d2 * s + d1;
-      d1 = d1 * s + d0;
-      d0 = d0 * s + c[j];
-    }
-    out[0] = d0;
-    out[1] = d1;
-    out[2] = 2 * d2;
-    out[3] = 6 * d3;
-  }
-  /// Bounds of the value and its first three derivatives (k = 0 .. 3) within r of the middle:
-  /// their values there, k! c_k, and how far each can move from it, the sum over j > k of
-  /// j!/(j-k)! |c_j| r^(j-k). One pass over the terms.
-  void bounds(double r, double middle[4], double spread[4]) const {
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;  // sums of |c_j| r^j times 1, j, j(j-1), j(j-1)(j-2)
-    double power = 1;
-    const std::size_t n = c.size();
-    for (std::size_t j = 1; j < n; ++j) {
-      power *= r;
-      const double a = std::abs(c[j]) * power, x = static_cast<double>(j);
-      s0 += a;
-      s1 += x * a;
-      s2 += x * (x - 1) * a;
-      s3 += x * (x - 1) * (x - 2) * a;
-    }
-    auto coefficient = [&](std::size_t j) { return j < n ? c[j] : 0.0; };
-    middle[0] = coefficient(0);
-    middle[1] = coefficient(1);
-    middle[2] = 2 * coefficient(2);
-    middle[3] = 6 * coefficient(3);
-    // The term j = k itself is the middle value, not a move from it.
-    spread[0] = s0;
-    spread[1] = r > 0 ? (s1 - std::abs(middle[1]) * r) / r : 0.0;
-    spread[2] = r > 0 ? (s2 - std::abs(middle[2]) * r * r) / (r * r) : 0.0;
-    spread[3] = r > 0 ? (s3 - std::abs(middle[3]) * r * r * r) / (r * r * r) : 0.0;
-  }
-};
-
 class Stepper {
  public:
   virtual ~Stepper() = default;
@@ -102,8 +53,8 @@ class Stepper {
   virtual double internal_time() const = 0;
   virtual IntegratorStats stats() const = 0;
   /// The motion of every second-order DOF over the last step [t0, t1] as series about tm: row
-  /// i holds DOF i's Taylor coefficients (MotionSeries::c), valid until the next step; null
-  /// where the stepper has none.
+  /// i holds DOF i's Taylor coefficients c_j (q_i(tm + s) = sum_j c_j s^j), valid until the
+  /// next step; null where the stepper has none.
   virtual const Eigen::MatrixXd* exact_series(double /*t0*/, double /*t1*/, double& /*tm*/) { return nullptr; }
 };
 
