@@ -144,6 +144,10 @@ std::string summary_json(const StructuralSystem& system, const DropResult& r, co
                 {"newton_setups", r.stats.newton_setups},
                 {"iterative_solves", r.stats.iterative_solves}, {"cg_iterations", r.stats.linear_iterations}, {"wall_time_s", r.wall_time_s}};
   if (r.integrator.method == Integrator::exact) s["stats"]["propagators"] = r.stats.propagators;
+  if (m.analysis.event_window > 0)
+    s["stats"]["event_window"] = {{"window_s", m.analysis.event_window}, {"stops_delayed", r.stops_delayed},
+                                  {"groups", r.stop_groups}, {"restarts_saved", r.stops_delayed - r.stop_groups},
+                                  {"largest_delay_s", r.largest_stop_delay}};
   json nodes = json::object();
   for (const NodePeaks& n : r.nodes)
     nodes[std::to_string(n.node_id)] = {{"peak_accel_g", n.peak_accel_g}, {"min_accel_g", n.min_accel_g},

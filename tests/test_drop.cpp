@@ -799,6 +799,12 @@ TEST(Events, WindowAppliesNearbyStopsTogetherAtItsEnd) {
     EXPECT_NEAR(events[3].t, second, 1e-9 * second) << "window " << window;
     EXPECT_EQ(r.restarts, window >= t_b - t_a ? 1 : 2) << "window " << window;
     EXPECT_LT(r.energy.balance_error, 1e-8);
+    // What the summary reports of the window: both stops delayed, in one group (1 ms: the
+    // first waits the whole window, the longest delay) or two (0.1 ms: each waits its own).
+    const bool together = window >= t_b - t_a;
+    EXPECT_EQ(r.stops_delayed, window > 0 ? 2 : 0) << "window " << window;
+    EXPECT_EQ(r.stop_groups, window > 0 ? (together ? 1 : 2) : 0) << "window " << window;
+    EXPECT_NEAR(r.largest_stop_delay, window, 1e-9 * (t_b + window)) << "window " << window;
   }
 }
 

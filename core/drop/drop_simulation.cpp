@@ -120,6 +120,9 @@ class DropRun {
           break;
         }
       }
+      result_.stops_delayed = window.delayed();
+      result_.stop_groups = window.groups();
+      result_.largest_stop_delay = window.largest_delay();
     } catch (const SolverError& e) {
       result_.complete = false;
       result_.failure = "at t = " + std::to_string(t_) + " s: " + e.what();

@@ -44,6 +44,10 @@ struct DropResult {
   IntegratorChoice integrator;  // the one the run used, and with auto why
   std::size_t events_count = 0;
   long restarts = 0;  // integrator restarts, one per root found (simultaneous changes count once)
+  // analysis.event_window: the pad stops applied at a window's end rather than where found,
+  // the windows that held them, and the largest delay (s).
+  long stops_delayed = 0, stop_groups = 0;
+  double largest_stop_delay = 0;
   double wall_time_s = 0;
   std::vector<NodePeaks> nodes;     // output nodes
   int filter_class = 0;             // the CFC of nodes' filtered peaks; 0: none

@@ -21,16 +21,25 @@ class EventWindow {
   /// while stops wait.
   std::vector<int> roots_to_apply(StepResult r, double t);
 
+  /// Stops applied at a window's end instead of where they were found, the windows that held
+  /// them (each one restart: delayed - groups restarts were saved), and the largest delay.
+  long delayed() const { return delayed_; }
+  long groups() const { return groups_; }
+  double largest_delay() const { return largest_delay_; }
+
  private:
   // Whether the roots found are stops only, and the window can still be stopped at.
   bool can_wait(const std::vector<int>& found, double t) const;
-  void close(std::vector<int>& found);
+  void close(std::vector<int>& found, double t);
 
   const DropProblem& problem_;
   Stepper& integrator_;
   double window_, t_end_;
   std::vector<int> pending_;
+  std::vector<double> found_at_;  // when each pending stop was found
   bool has_pending_ = false;
+  long delayed_ = 0, groups_ = 0;
+  double largest_delay_ = 0;
 };
 
 }  // namespace dropgrid
