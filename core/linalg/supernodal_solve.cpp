@@ -21,7 +21,7 @@ void sweep(const SupernodalView& f, double* w, int nc_runtime, double* t) {
     std::fill(t, t + static_cast<std::ptrdiff_t>(m) * nc, 0.0);
     for (int j = 0; j < nscol; ++j) {
       const double* col = lx + static_cast<std::ptrdiff_t>(j) * nsrow;
-      const double inv = 1.0 / col[j];
+      const double inv = f.inv_diag[static_cast<std::size_t>(k1 + j)];
       for (int c = 0; c < nc; ++c) {
         double* xd = w + c * n + k1;
         const double v = xd[j] * inv;
@@ -54,10 +54,20 @@ void sweep(const SupernodalView& f, double* w, int nc_runtime, double* t) {
       for (int c = 0; c < nc; ++c) {
         double* xd = w + c * n + k1;
         const double* tc = t + static_cast<std::ptrdiff_t>(c) * m;
-        double v = xd[j];
-        for (int r = 0; r < m; ++r) v -= off[r] * tc[r];
+        // The dot product in four partial sums (a single sum is one dependent chain of
+        // additions, which the compiler may not reorder).
+        double v0 = xd[j], v1 = 0, v2 = 0, v3 = 0;
+        int r = 0;
+        for (; r + 4 <= m; r += 4) {
+          v0 -= off[r] * tc[r];
+          v1 -= off[r + 1] * tc[r + 1];
+          v2 -= off[r + 2] * tc[r + 2];
+          v3 -= off[r + 3] * tc[r + 3];
+        }
+        for (; r < m; ++r) v0 -= off[r] * tc[r];
+        double v = (v0 + v1) + (v2 + v3);
         for (int i = j + 1; i < nscol; ++i) v -= col[i] * xd[i];
-        xd[j] = v / col[j];
+        xd[j] = v * f.inv_diag[static_cast<std::size_t>(k1 + j)];
       }
     }
   }
@@ -67,8 +77,12 @@ void sweep(const SupernodalView& f, double* w, int nc_runtime, double* t) {
 
 SupernodalView supernodal_view(int n, int nsuper, const int* super, const int* pi, const int* px, const int* s,
                                const double* x, const int* perm) {
-  SupernodalView v{n, nsuper, super, pi, px, s, x, perm, 0};
-  for (int sn = 0; sn < nsuper; ++sn) v.max_offdiag = std::max(v.max_offdiag, (pi[sn + 1] - pi[sn]) - (super[sn + 1] - super[sn]));
+  SupernodalView v{n, nsuper, super, pi, px, s, x, perm, 0, std::vector<double>(static_cast<std::size_t>(n))};
+  for (int sn = 0; sn < nsuper; ++sn) {
+    const int k1 = super[sn], nscol = super[sn + 1] - k1, nsrow = pi[sn + 1] - pi[sn];
+    v.max_offdiag = std::max(v.max_offdiag, nsrow - nscol);
+    for (int j = 0; j < nscol; ++j) v.inv_diag[static_cast<std::size_t>(k1 + j)] = 1.0 / x[px[sn] + static_cast<std::ptrdiff_t>(j) * nsrow + j];
+  }
   return v;
 }
 

@@ -21,6 +21,7 @@ struct SupernodalView {
   const double* x = nullptr;     // values, each supernode column-major (its rows x its columns)
   const int* perm = nullptr;     // fill-reducing permutation (null: identity)
   int max_offdiag = 0;           // largest number of rows below a supernode's diagonal block
+  std::vector<double> inv_diag;  // 1 / L's diagonal (each substitution multiplies by it)
 };
 
 /// The view of CHOLMOD's supernodal factor arrays (taken by SparseCholesky after each
