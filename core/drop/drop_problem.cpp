@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/linalg/conjugate_gradient.hpp"
+#include "core/linalg/small_product.hpp"
 #include "core/linalg/sparse_kernels.hpp"
 #include "core/model/assembly.hpp"
 #include "core/model/drop_attitude.hpp"
@@ -418,7 +419,8 @@ void DropProblem::massless_series(const Eigen::MatrixXd& q1, Eigen::MatrixXd& q2
   const std::vector<double> zero(static_cast<std::size_t>(n1_), 0.0);
   total_force(zero.data(), f_);
   if (dense_recovery(f_)) {
-    q2.noalias() = -(recovery_ * q1);
+    small_product(recovery_, q1, q2);
+    q2 = -q2;
     q2.col(0) += recovery_rhs_;
     return;
   }

@@ -84,6 +84,7 @@ RunTracker::RunTracker(DropProblem& problem)
   }
   quantity_rows_.resize(dofs_.n_active(), nq);
   quantity_rows_.setFromTriplets(entries.begin(), entries.end());
+  for (const auto& e : entries) needs_massless_ = needs_massless_ || e.row() >= p_.n1();
   pad_force_.assign(pads_.size(), 0.0);
   pad_crush_.assign(pads_.size(), 0.0);
 }
@@ -324,16 +325,19 @@ void RunTracker::quantity_series() {
   const Eigen::MatrixXd& q1 = *q1_series_;
   const int n1 = p_.n1();
   const auto terms = q1.cols();
+  // The DOFs' series as columns (a DOF's coefficients contiguous), the massless ones' only
+  // where a quantity needs them.
+  dof_series_.resize(terms, dofs_.n_active());
+  dof_series_.leftCols(n1) = q1.transpose();
+  if (needs_massless_) dof_series_.rightCols(dofs_.n_active() - n1) = massless_step_series().transpose();
   quantity_series_.resize(terms, quantity_rows_.cols());
   for (Eigen::Index q = 0; q < quantity_rows_.cols(); ++q) {
     double* out = quantity_series_.col(q).data();
     std::fill(out, out + terms, 0.0);
     for (SparseMatrix::InnerIterator it(quantity_rows_, q); it; ++it) {
-      const bool massed = it.row() < n1;
-      const Eigen::MatrixXd& src = massed ? q1 : massless_step_series();
-      const Eigen::Index row = massed ? it.row() : it.row() - n1;
+      const double* src = dof_series_.col(it.row()).data();
       const double a = it.value();
-      for (Eigen::Index j = 0; j < terms; ++j) out[j] += a * src(row, j);
+      for (Eigen::Index j = 0; j < terms; ++j) out[j] += a * src[j];
     }
   }
 }
@@ -352,11 +356,15 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
   // their values there, k! c_k, and how far each can move from it, the sum over j > k of
   // j!/(j-k)! |c_j| r^(j-k) (the weights, the same for every quantity of the step).
   weights_.setZero(terms, 4);
+  std::vector<double>& power = powers_;  // r^i
+  power.resize(static_cast<std::size_t>(terms));
+  power[0] = 1;
+  for (std::size_t i = 1; i < power.size(); ++i) power[i] = power[i - 1] * r;
   for (int j = 1; j < terms; ++j)
     for (int k = 0; k < 4 && k < j; ++k) {
       double w = 1;
       for (int i = 0; i < k; ++i) w *= j - i;
-      weights_(j, k) = w * std::pow(r, j - k);
+      weights_(j, k) = w * power[static_cast<std::size_t>(j - k)];
     }
   struct Bounds {
     double middle[4], spread[4];

@@ -145,7 +145,9 @@ class RunTracker {
   std::vector<std::array<int, 3>> member_q_;
   SparseMatrix quantity_rows_;
   void quantity_series();
-  Eigen::MatrixXd quantity_series_;
+  Eigen::MatrixXd quantity_series_, dof_series_;  // terms x quantities, terms x DOFs
+  bool needs_massless_ = false;  // whether a quantity reads a massless DOF
+  std::vector<double> powers_;
   Eigen::Matrix<double, Eigen::Dynamic, 4> weights_;
   const Eigen::MatrixXd& massless_step_series();
   const Eigen::MatrixXd* q1_series_ = nullptr;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/linalg/small_product.hpp"
 #include "core/ode/regula_falsi.hpp"
 
 namespace dropgrid {
@@ -87,7 +88,7 @@ void ExactIntegrator::expand(double t0, double t1) {
   trajectory_.derivatives(tm - t_piece_, kSeriesOrder, series_d_);
   double factorial = 1;  // the Taylor coefficients: derivative j over j!
   for (int j = 2; j <= kSeriesOrder; ++j) series_d_.col(j) /= (factorial *= j);
-  probe_series_.noalias() = probe_gm_.transpose() * series_d_;
+  small_product(probe_gm_.transpose(), series_d_, probe_series_);
   probe_series_.col(0) += probe_c_;
   series_t_ = tm;
   series_t0_ = t0;
@@ -115,7 +116,7 @@ void ExactIntegrator::series_roots(double t, std::vector<double>& g) {
 const Eigen::MatrixXd* ExactIntegrator::exact_series(double t0, double t1, double& tm) {
   if (piece_ != series_piece_ || t0 < series_t0_ || t1 > series_t1_) expand(t0, t1);
   if (!series_q_made_) {
-    series_q_.noalias() = piece_->modes() * series_d_;
+    small_product(piece_->modes(), series_d_, series_q_);
     series_q_made_ = true;
   }
   tm = series_t_;
