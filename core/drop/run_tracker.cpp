@@ -374,12 +374,21 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
     Bounds b;
     const double* c = quantity_series_.col(q).data();
     const double factorial[4] = {1, 1, 2, 6};
-    for (int k = 0; k < 4; ++k) {
-      b.middle[k] = k < terms ? factorial[k] * c[k] : 0.0;
-      double spread = 0;
-      for (int j = k + 1; j < terms; ++j) spread += std::abs(c[j]) * weights_(j, k);
-      b.spread[k] = spread;
+    for (int k = 0; k < 4; ++k) b.middle[k] = k < terms ? factorial[k] * c[k] : 0.0;
+    // The four sums in one pass (weights_(j, k) is 0 for j <= k): four independent chains.
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    for (int j = 1; j < terms; ++j) {
+      const double a = std::abs(c[j]);
+      const double* w = weights_.data() + 4 * j;
+      s0 += a * w[0];
+      s1 += a * w[1];
+      s2 += a * w[2];
+      s3 += a * w[3];
     }
+    b.spread[0] = s0;
+    b.spread[1] = s1;
+    b.spread[2] = s2;
+    b.spread[3] = s3;
     return b;
   };
   // Only where a value could pass its running peak inside the step (its series' bounds) are its

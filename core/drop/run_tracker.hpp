@@ -148,7 +148,7 @@ class RunTracker {
   Eigen::MatrixXd quantity_series_, dof_series_;  // terms x quantities, terms x DOFs
   bool needs_massless_ = false;  // whether a quantity reads a massless DOF
   std::vector<double> powers_;
-  Eigen::Matrix<double, Eigen::Dynamic, 4> weights_;
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> weights_;
   const Eigen::MatrixXd& massless_step_series();
   const Eigen::MatrixXd* q1_series_ = nullptr;
   double series_tm_ = 0;
