@@ -303,19 +303,26 @@ double sign_change(const SeriesView& x, int k, double a, double fa, double b, do
   return t;
 }
 
-// Calls at(t, s) with the time and x's motion at every zero of its derivative k inside [t0, t1] (looked for
-// between the ends and the middle: a step is at most a quarter of the fastest period, so each
-// half holds one turn of it at most).
+// Calls at(t, s) with the time and x's motion at the step's end t1 (where a value that moves
+// one way through the step peaks), and at every zero inside [t0, t1] of each derivative k of
+// turns[0 .. count) (1: the velocity, 3: the jerk), looked for between the ends and the middle:
+// a step is at most a quarter of the fastest period, so each half holds one turn of it at most.
 template <class At>
-void each_turn(const SeriesView& x, int k, double t0, double t1, double tol, At at) {
+void scan(const SeriesView& x, const int* turns, int count, double t0, double t1, double tol, At at) {
   const double times[3] = {t0, 0.5 * (t0 + t1), t1};
   double ends[3][4], s[4];
-  for (int h = 0; h < 3; ++h) x.at(times[h], ends[h]);
-  for (int h = 0; h < 2; ++h) {
-    const double fa = ends[h][k], fb = ends[h + 1][k];
-    if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
-    const double t = sign_change(x, k, times[h], fa, times[h + 1], fb, tol, s);
-    at(t, s);
+  x.at(t1, ends[2]);
+  at(t1, ends[2]);
+  if (count == 0) return;
+  for (int h = 0; h < 2; ++h) x.at(times[h], ends[h]);
+  for (int i = 0; i < count; ++i) {
+    const int k = turns[i];
+    for (int h = 0; h < 2; ++h) {
+      const double fa = ends[h][k], fb = ends[h + 1][k];
+      if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
+      const double t = sign_change(x, k, times[h], fa, times[h + 1], fb, tol, s);
+      at(t, s);
+    }
   }
 }
 
@@ -395,13 +402,8 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
   // turning points looked for: after the first peaks, most steps look for none.
   auto may_turn = [](const Bounds& b, int k) { return !(std::abs(b.middle[k + 1]) > b.spread[k + 1]); };  // derivative k + 1 may change sign
   auto passes = [](const Bounds& b, int k, double lo, double hi) { return b.middle[k] - b.spread[k] < lo || b.middle[k] + b.spread[k] > hi; };
-  // The step's end is looked at too, wherever a value could pass its peak: it is where a
-  // value that moves one way through the step peaks (the drop run samples no step end).
-  auto at_end = [&](const SeriesView& x, auto at) {
-    double s[4];
-    x.at(t1, s);
-    at(t1, s);
-  };
+  // The step's end is looked at too (scan), wherever a value could pass its peak: the drop run
+  // samples no step end.
   const double g = model_.gravity > 0 ? model_.gravity : 1.0;
   // Output nodes: w's extrema where v is zero, a's where the jerk is.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -411,9 +413,10 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
     const Bounds b = bounds_of(node_q_[i]);
     const bool w_passes = passes(b, 0, node.min_w, node.max_w), a_passes = passes(b, 2, node.min_accel_g * g, node.peak_accel_g * g);
     auto at = [&](double, const double* s) { peak(node, s[0], s[2]); };
-    if (w_passes || a_passes) at_end(x, at);
-    if (w_passes && may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
-    if (a_passes && may_turn(b, 2)) each_turn(x, 3, t0, t1, tol, at);
+    int turns[2], count = 0;
+    if (w_passes && may_turn(b, 0)) turns[count++] = 1;
+    if (a_passes && may_turn(b, 2)) turns[count++] = 3;
+    if (w_passes || a_passes) scan(x, turns, count, t0, t1, tol, at);
   }
   // Pads: the crush does not grow with w, so its largest is at w's smallest.
   for (std::size_t i = 0; i < pads_.size(); ++i) {
@@ -422,8 +425,8 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
     if (!(pad.crush(b.middle[0] - b.spread[0]) > pads_[i].max_crush)) continue;
     const SeriesView x = series_of(pad_q_[i]);
     auto at = [&](double, const double* s) { pads_[i].max_crush = std::max(pads_[i].max_crush, pad.crush(s[0])); };
-    at_end(x, at);
-    if (may_turn(b, 0)) each_turn(x, 1, t0, t1, tol, at);
+    const int velocity = 1;
+    scan(x, &velocity, may_turn(b, 0) ? 1 : 0, t0, t1, tol, at);
   }
   // Members: their end moments and torque are linear in the end displacements, so each is a
   // series too, and its extrema are where its own derivative is zero. A member's stress is
@@ -459,8 +462,8 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
         peak_value = std::max(peak_value, std::abs(s[0]));
         if (stressed) stress_at(t);
       };
-      at_end(x, at);
-      if (may_turn(br, 0)) each_turn(x, 1, t0, t1, tol, at);
+      const int rate = 1;
+      scan(x, &rate, may_turn(br, 0) ? 1 : 0, t0, t1, tol, at);
     }
   }
 }
