@@ -39,24 +39,7 @@ RunTracker::RunTracker(DropProblem& problem)
   const ElementList& els = p_.system().elements();
   for (std::size_t i = 0; i < model_.members.size(); ++i) member_elements_.push_back(static_cast<const GridMember*>(els[i].get()));
   end_forces_.resize(members_.size());
-  // Each member's end moments and torque as rows over its end displacements (end_forces is
-  // linear: its response to each unit displacement is a column).
-  for (std::size_t i = 0; i < member_elements_.size(); ++i) {
-    const GridMember* m = member_elements_[i];
-    MemberMap map;
-    map.stress = stress_moduli(model_, model_.members[i]);
-    const auto dofs = m->dofs();
-    for (int j = 0; j < 6; ++j) {
-      map.eq[static_cast<std::size_t>(j)] = dofs_.index(dofs[static_cast<std::size_t>(j)].node, dofs[static_cast<std::size_t>(j)].dof);
-      ElementVector unit = ElementVector::Zero(6);
-      unit(j) = 1;
-      const MemberEndForces f = m->end_forces(unit);
-      map.s(0, j) = f.moment_a;
-      map.s(1, j) = f.moment_b;
-      map.s(2, j) = f.torque_a;
-    }
-    member_maps_.push_back(map);
-  }
+  for (const Member& m : model_.members) member_stress_.push_back(stress_moduli(model_, m));
   // The quantities of exact_peaks_in_step as columns over the DOFs: each output node's w, each
   // pad's w, each member's end moments and torque.
   std::vector<Eigen::Triplet<double, int>> entries;
@@ -70,16 +53,25 @@ RunTracker::RunTracker(DropProblem& problem)
     pad_q_.push_back(nq);
     entries.emplace_back(p_.pad_equation(static_cast<int>(i)), nq++, 1.0);
   }
-  for (const MemberMap& map : member_maps_) {
+  // A member's end moments (a, b) and torque (a) over its end DOFs: end_forces is linear, so
+  // its response to each unit end displacement is a column.
+  for (const GridMember* m : member_elements_) {
     std::array<int, 3> q{-1, -1, -1};
-    for (int row = 0; row < 3; ++row)
-      for (int j = 0; j < 6; ++j) {
-        const int eq = map.eq[static_cast<std::size_t>(j)];
-        if (eq < 0 || map.s(row, j) == 0) continue;
+    const auto dofs = m->dofs();
+    for (int j = 0; j < 6; ++j) {
+      const int eq = dofs_.index(dofs[static_cast<std::size_t>(j)].node, dofs[static_cast<std::size_t>(j)].dof);
+      if (eq < 0) continue;
+      ElementVector unit = ElementVector::Zero(6);
+      unit(j) = 1;
+      const MemberEndForces f = m->end_forces(unit);
+      const double rows[3] = {f.moment_a, f.moment_b, f.torque_a};
+      for (int row = 0; row < 3; ++row) {
+        if (rows[row] == 0) continue;
         int& column = q[static_cast<std::size_t>(row)];
         if (column < 0) column = nq++;
-        entries.emplace_back(eq, column, map.s(row, j));
+        entries.emplace_back(eq, column, rows[row]);
       }
+    }
     member_q_.push_back(q);
   }
   quantity_rows_.resize(dofs_.n_active(), nq);
@@ -202,7 +194,7 @@ void RunTracker::sample_pads(const Kinematics& k, std::vector<double>* row) {
 }
 
 void RunTracker::stress(std::size_t i, double t, double moment_a, double moment_b, double torque) {
-  const StressModuli& map = member_maps_[i].stress;
+  const StressModuli& map = member_stress_[i];
   const double s = member_stress(map, moment_a, moment_b, torque);
   MemberPeaks& p = members_[i];
   if (!p.max_stress || s > *p.max_stress) {
@@ -225,7 +217,7 @@ void RunTracker::sample_members(double t, const Vector& u, bool store) {
     if (store) end_forces_[i] = f;
     members_[i].max_moment = std::max(members_[i].max_moment, f.max_abs_moment());
     members_[i].max_torque = std::max(members_[i].max_torque, f.max_abs_torque());
-    if (member_maps_[i].stress.any()) stress(i, t, f.moment_a, f.moment_b, f.torque_a);
+    if (member_stress_[i].any()) stress(i, t, f.moment_a, f.moment_b, f.torque_a);
   }
 }
 
@@ -433,7 +425,7 @@ void RunTracker::exact_peaks_in_step(double t0, double t1) {
   // evaluated at the turning points of all three where it could pass its running peak.
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const std::array<int, 3>& q = member_q_[i];
-    const StressModuli& moduli = member_maps_[i].stress;
+    const StressModuli& moduli = member_stress_[i];
     const bool stressed = moduli.any();
     std::array<Bounds, 3> b{};
     double largest[3] = {0, 0, 0};

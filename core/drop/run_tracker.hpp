@@ -86,12 +86,13 @@ class RunTracker {
   /// sample() at t inside that step, from its series: every DOF's u, v and a by one Horner pass
   /// (the series holds the motion to round-off over the step).
   void sample_series(double t, std::vector<double>* row);
-  /// The peaks inside [t0, t1] of that step from its series. The extrema of w and of a are located where v and the jerk
-  /// change sign (at the step's ends and middle, then by regula falsi), and those of the
-  /// members' end moments and torques where their own derivatives do, so the peaks of every
-  /// output node, the largest crush of every pad and the members' largest moments are those of
-  /// the solution itself. Only values that could pass their running peak inside the step (by
-  /// their series' bounds) are searched.
+  /// The peaks inside [t0, t1] of that step from its series. The extrema of w and of a are
+  /// located where v and the jerk change sign (at the step's ends and middle, then by regula
+  /// falsi), and those of the members' end moments and torques where their own derivatives
+  /// do, so the peaks of every output node, the largest crush of every pad and the members'
+  /// largest moments are those of the solution itself. Only values that could pass their
+  /// running peak inside the step (by their series' bounds) are searched, and there the step's
+  /// end too (the drop run samples no plain step end).
   void exact_peaks_in_step(double t0, double t1);
   void on_event(const PadEvent& e);
   /// The structure at the last sample that made a history row.
@@ -129,14 +130,7 @@ class RunTracker {
   std::vector<PadSummary> pads_;
   std::vector<MemberPeaks> members_;
   Vector last_u_;
-  // A member's end moments (a, b) and torque (a) as rows over its six end DOFs (eq: the
-  // active DOF of each, -1 where fixed).
-  struct MemberMap {
-    std::array<int, 6> eq{};
-    Eigen::Matrix<double, 3, 6> s;
-    StressModuli stress;
-  };
-  std::vector<MemberMap> member_maps_;
+  std::vector<StressModuli> member_stress_;  // per member (model order)
   // exact_peaks_in_step's quantities: each output node's w, each pad's w, each member's end
   // moments and torque (-1: none, a node without w or a row of zeros), as the columns of
   // quantity_rows_ over the active DOFs; quantity_series() makes their series over the step
